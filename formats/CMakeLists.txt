@@ -1,0 +1,4 @@
+# SNNS file readers and writers: no knowledge of training or robots.
+file(GLOB FORMATS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(snns_formats STATIC ${FORMATS_SOURCES})
+target_include_directories(snns_formats PUBLIC ${PROJECT_SOURCE_DIR})

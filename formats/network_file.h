@@ -1,0 +1,111 @@
+#pragma once
+// SNNS network definition files (.net), V1.4-3D and older versions read,
+// V1.4-3D written exactly as SNNS 4.3's saveNet writes it
+// (shared/snns/FORMATS.md §2).
+//
+// The model holds what SNNS holds after loading a file. All lists are in
+// SNNS's *memory* order, which for links, sites, site types and unit types is
+// the reverse of the order in the file read (FORMATS.md §2.15); the writer
+// emits them in memory order, so load followed by save matches SNNS.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace snns {
+
+// The `st` column.
+enum class UnitRole { Input, Output, Hidden, Dual, Special, SpecialInput, SpecialOutput, SpecialHidden, SpecialDual };
+
+// "i", "o", "h", "d", "s", "si", "so", "sh", "sd".
+const char* role_code(UnitRole role);
+std::optional<UnitRole> role_from_code(std::string_view code);
+
+struct SiteType {
+  std::string name;
+  std::string function;
+};
+
+struct UnitType {
+  std::string name;
+  std::string act_func;
+  std::string out_func;
+  std::vector<std::string> sites;  // memory order
+};
+
+struct Link {
+  int source = 0;  // 1-based unit number
+  float weight = 0.0f;
+  // TACOMA extras "(a,b)" after the weight, kept as read.
+  float tacoma_a = 0.0f;
+  float tacoma_b = 0.0f;
+};
+
+struct SiteLinks {
+  std::string site;         // site name
+  std::vector<Link> links;  // memory order
+};
+
+struct TimeDelay {
+  int lln = 0, lun = 0, toff = 0, soff = 0, ctype = 0;
+};
+
+struct UnitDefaults {
+  float act = 0.0f;
+  float bias = 0.0f;
+  UnitRole role = UnitRole::Hidden;
+  int subnet = 0;
+  int layer = 1;
+  std::string act_func = "Act_Logistic";
+  std::string out_func = "Out_Identity";
+};
+
+struct Unit {
+  std::string type_name;  // empty: untyped
+  std::string name;       // empty: unnamed
+  float act = 0.0f;          // current activation (the `act` column)
+  float initial_act = 0.0f;  // i_act; the reader sets it to the `act` column
+  float bias = 0.0f;
+  UnitRole role = UnitRole::Hidden;
+  std::int16_t x = 0, y = 0, z = 0;  // SNNS stores positions as 16-bit signed
+  int subnet = 0;
+  std::uint16_t layer = 1;  // 16-bit unsigned in SNNS
+  // Resolved functions (from the row, the type, or the defaults).
+  std::string act_func;
+  std::string out_func;
+  // Untyped units: their own site list (memory order). Typed units: empty
+  // here, the type's list applies.
+  std::vector<std::string> sites;
+  std::vector<Link> links;            // direct incoming links, memory order
+  std::vector<SiteLinks> site_links;  // incoming links per site, in the unit's site order
+  TimeDelay time_delay;
+};
+
+struct Translation3D {
+  int dx = 0, dy = 0, z = 0;
+};
+
+struct NetworkFile {
+  // nullopt: the net never had a name (written "UNTITLED").
+  std::optional<std::string> name;
+  std::string learning_function = "Std_Backpropagation";
+  std::string update_function = "Topological_Order";
+  std::string pruning_function;               // only with PruningFeedForward
+  std::string subordinate_learning_function;  // only with PruningFeedForward
+  UnitDefaults defaults;
+  std::vector<SiteType> site_types;  // memory order
+  std::vector<UnitType> unit_types;  // memory order
+  std::vector<Unit> units;           // unit i is units[i - 1]
+  std::vector<Translation3D> translations;
+};
+
+// Parses a whole network file. Throws snns::FileError.
+NetworkFile read_network_file(std::string_view text, const std::string& file_name);
+
+// The file SNNS writes for the net; `generated_at` is the 24-character ctime
+// text (see timestamp.h). Throws std::runtime_error where SNNS's save fails
+// (a row longer than 250 characters).
+std::string write_network_file(const NetworkFile& net, const std::string& generated_at);
+
+}  // namespace snns

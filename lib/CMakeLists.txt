@@ -1,0 +1,19 @@
+# Each subfolder is one library; its sources are picked up by name.
+function(add_project_library name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  add_library(${name} STATIC ${sources})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+endfunction()
+
+# Command-line plumbing shared by the tools: options, '-' for stdin/stdout,
+# atomic output files, one-line error reports.
+add_project_library(cli)
+target_link_libraries(cli PUBLIC snns_formats Boost::program_options)
+
+# Elman/Jordan networks and SNNS's JE_ training arithmetic.
+add_project_library(elman)
+target_link_libraries(elman PUBLIC snns_formats Eigen3::Eigen Threads::Threads)
+
+# The quadruped: robot description, ODE simulation, gait, IK, controllers.
+add_project_library(robot)
+target_link_libraries(robot PUBLIC PkgConfig::ODE Eigen3::Eigen Boost::boost Threads::Threads)

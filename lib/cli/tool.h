@@ -1,0 +1,34 @@
+#pragma once
+// The frame every tool's main runs in: --help and --version, option errors,
+// and one line on stderr with exit status 1 for any failure.
+#include <boost/program_options.hpp>
+#include <functional>
+#include <string>
+
+namespace cli {
+
+namespace po = boost::program_options;
+
+struct ToolInfo {
+  const char* name;     // e.g. "snns-fmt"
+  const char* usage;    // e.g. "snns-fmt [options] [FILE|-]..."
+  const char* summary;  // one paragraph for --help, after the usage line
+  const char* details = "";  // text printed after the options in --help
+};
+
+// Parses the command line against `options` (to which --help and --version
+// are added) and `positional`, then calls `body`. Returns the exit status:
+// 0 on success, 1 on bad usage or bad input (message on stderr), 0 after
+// --help/--version.
+int run_tool(const ToolInfo& info, int argc, char** argv, po::options_description options,
+             const po::positional_options_description& positional,
+             const std::function<void(const po::variables_map&)>& body);
+
+// Thrown by tools for a bad combination of options; printed as
+// "NAME: message".
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace cli

@@ -1,0 +1,2 @@
+// Placeholder until the Elman library lands.
+namespace elman {}

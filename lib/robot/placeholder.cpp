@@ -1,0 +1,2 @@
+// Placeholder until the robot library lands.
+namespace robot {}

@@ -1,0 +1,42 @@
+include(GoogleTest)
+
+# Where the shared reference material lives (SNNS corpus and goldens). Tests
+# that need it skip with a visible message when it is absent.
+set(SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder with snns/, snns-corpus/, golden/, robot/")
+
+add_library(test_support STATIC support/test_support.cpp)
+target_include_directories(test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_support PUBLIC GTest::gtest)
+target_compile_definitions(test_support PUBLIC
+  SHARED_DIR="${SHARED_DIR}"
+  TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  TOOLS_DIR="${PROJECT_BINARY_DIR}/tools"
+  SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# add_suite(DIR LABEL LIBS lib... TOOLS tool...): tests/DIR/*.cpp become the
+# test program DIR_tests, its tests get the CTest label LABEL.
+function(add_suite dir label)
+  cmake_parse_arguments(SUITE "" "" "LIBS;TOOLS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${dir}_tests ${sources})
+  target_link_libraries(${dir}_tests PRIVATE test_support ${SUITE_LIBS} GTest::gtest_main)
+  foreach(tool ${SUITE_TOOLS})
+    if(TARGET ${tool})
+      add_dependencies(${dir}_tests ${tool})
+    endif()
+  endforeach()
+  gtest_discover_tests(${dir}_tests PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# unit: small cases written in the tests themselves.
+# interop: compares with SNNS's own output in ../shared, read at run time.
+# sim: physics runs of a few simulated seconds.
+add_suite(formats unit LIBS snns_formats cli TOOLS snns-fmt)
+add_suite(formats_interop interop LIBS snns_formats cli TOOLS snns-fmt)
+add_suite(elman unit LIBS elman cli TOOLS elman-net elman-train elman-test)
+add_suite(elman_interop interop LIBS elman cli TOOLS elman-net elman-train elman-test)
+add_suite(robot unit LIBS robot elman cli TOOLS ode-teacher ode-runner)
+add_suite(robot_sim sim LIBS robot elman cli TOOLS ode-teacher ode-runner)

@@ -1,0 +1,13 @@
+# libFuzzer targets, one per reader: tests/fuzz/NAME_fuzz.cpp becomes NAME_fuzz.
+# Configure with CXX=clang++ -DFUZZ=ON; run e.g. build/tests/fuzz/pattern_fuzz -max_total_time=600.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "FUZZ=ON needs clang++ (CXX=clang++)")
+endif()
+file(GLOB FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)
+foreach(src ${FUZZ_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${name} PRIVATE snns_formats)
+endforeach()

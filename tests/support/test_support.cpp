@@ -1,0 +1,76 @@
+#include "support/test_support.h"
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <stdexcept>
+
+namespace test_support {
+
+bool shared_available() {
+  struct stat st {};
+  return stat(SHARED_DIR "/golden", &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+std::string shared_path(const std::string& relative) {
+  return shared_available() ? std::string(SHARED_DIR) + "/" + relative : std::string();
+}
+
+std::string tool_path(const std::string& tool) { return std::string(TOOLS_DIR) + "/" + tool; }
+std::string data_path(const std::string& relative) { return std::string(TEST_DATA_DIR) + "/" + relative; }
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void write_file(const std::string& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary);
+  out << content;
+  if (!out) throw std::runtime_error("cannot write " + path);
+}
+
+std::string temp_dir() {
+  const char* base = std::getenv("TMPDIR");
+  std::string pattern = std::string(base && *base ? base : "/tmp") + "/snns-gait-test-XXXXXX";
+  if (!mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+  return pattern;
+}
+
+RunResult run(const std::string& command, const std::string& input) {
+  std::string dir = temp_dir();
+  std::string in_path = dir + "/stdin", out_path = dir + "/stdout", err_path = dir + "/stderr";
+  write_file(in_path, input);
+  std::string full = "(" + command + ") <'" + in_path + "' >'" + out_path + "' 2>'" + err_path + "'";
+  int status = std::system(full.c_str());
+  RunResult result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.out = read_file(out_path);
+  result.err = read_file(err_path);
+  std::remove(in_path.c_str());
+  std::remove(out_path.c_str());
+  std::remove(err_path.c_str());
+  rmdir(dir.c_str());
+  return result;
+}
+
+std::string without_timestamps(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    if (line.rfind("generated at ", 0) == 0) continue;
+    out += line;
+    out += '\n';
+  }
+  if (!text.empty() && text.back() != '\n' && !out.empty()) out.pop_back();
+  return out;
+}
+
+}  // namespace test_support

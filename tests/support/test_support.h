@@ -1,0 +1,39 @@
+#pragma once
+// Helpers shared by the test suites: where ../shared is, running a tool,
+// reading files, comparing SNNS files except their timestamp line.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace test_support {
+
+// Path below ../shared, or "" when ../shared is absent.
+std::string shared_path(const std::string& relative);
+bool shared_available();
+
+std::string tool_path(const std::string& tool);
+std::string data_path(const std::string& relative);  // tests/data/...
+std::string read_file(const std::string& path);
+void write_file(const std::string& path, const std::string& content);
+std::string temp_dir();  // a fresh folder per call
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+// Runs a shell command line, optionally feeding `input` on stdin.
+RunResult run(const std::string& command, const std::string& input = {});
+
+// Drops every line that starts with "generated at " (SNNS's timestamps).
+std::string without_timestamps(const std::string& text);
+
+}  // namespace test_support
+
+// Skips the current test, visibly, when ../shared is not there.
+#define REQUIRE_SHARED()                                                       \
+  do {                                                                         \
+    if (!test_support::shared_available())                                     \
+      GTEST_SKIP() << "../shared is absent: interop test skipped";             \
+  } while (0)
