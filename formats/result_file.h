@@ -23,6 +23,11 @@ struct ResultFile {
   int end_pattern = 1;
   bool include_input = false;
   bool include_target = false;
+  // "No. of patterns" in the header; -1 means blocks.size(). SNNS prints the
+  // number of blocks it is about to write, so a file cut short after its
+  // header (teaching output requested from a set without outputs, §3.6)
+  // announces blocks it does not contain.
+  int header_block_count = -1;
   std::vector<ResultBlock> blocks;
 };
 
