@@ -1,0 +1,22 @@
+#pragma once
+// What a gait controller sees and returns once per control step: the teacher
+// (ellipse + IK) implements it, and so can a neural-net controller.
+#include "lib/robot/robot_model.h"
+
+namespace robot {
+
+struct Observation {
+  long step = 0;     // control step c
+  double time = 0;   // gait time t = c · control step, s
+  Angles angles{};   // measured joint angles at t, rad
+  Bumpers bumpers{}; // paw contact in the last physics step
+};
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  // The 12 target angles (rad) to hold over [t, t + control step).
+  virtual Angles targets(const Observation& observation) = 0;
+};
+
+}  // namespace robot

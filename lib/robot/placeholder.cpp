@@ -1,2 +1,0 @@
-// Placeholder until the robot library lands.
-namespace robot {}

@@ -1,0 +1,40 @@
+#pragma once
+// The closed loop shared by every controller: settle holding the start pose,
+// then N control steps, each: observe, ask the controller, hold its targets
+// (Eq. 5 motor law every physics step) for the control step.
+#include "lib/robot/controller.h"
+#include "lib/robot/joint_controller.h"
+#include "lib/robot/simulation.h"
+#include "lib/robot/walk_metrics.h"
+
+namespace robot {
+
+struct RunOptions {
+  double settle_time = 1.0;   // s, start pose held before the gait clock starts
+  long control_steps = 6000;  // 300 s at 0.05 s
+  double control_step = 0.05; // s; a whole number of physics steps
+  double fall_angle = 45;     // deg, roll or pitch past it counts as a fall
+  Angles start_pose{};        // rad, e.g. Teacher::start_pose()
+  // Its times (push, errors) are gait times: the clock reads -settle_time at
+  // construction and 0 when the gait starts.
+  SimulationOptions simulation;
+  MotorOptions motor;
+};
+
+// Hooks for recording a walk; the defaults do nothing.
+class WalkObserver {
+ public:
+  virtual ~WalkObserver() = default;
+  // After the controller answered, before the physics steps of the control step.
+  virtual void control_step(const Observation& /*observation*/, const Angles& /*targets*/,
+                            const Simulation& /*sim*/) {}
+  // After every physics step, settling included.
+  virtual void physics_step(const Simulation& /*sim*/, const Angles& /*targets*/) {}
+};
+
+// Throws std::invalid_argument for bad options and SimulationError when the
+// state becomes non-finite.
+WalkSummary run_walk(const RobotModel& model, const RunOptions& options, Controller& controller,
+                     WalkObserver* observer = nullptr);
+
+}  // namespace robot

@@ -1,0 +1,317 @@
+#include "lib/robot/simulation.h"
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <random>
+#include <stdexcept>
+
+namespace robot {
+
+namespace {
+
+// dInitODE2/dCloseODE once per process, however many Simulations exist.
+class OdeLibrary {
+ public:
+  OdeLibrary() {
+    std::lock_guard<std::mutex> lock(mutex());
+    if (count()++ == 0) dInitODE2(0);
+    dAllocateODEDataForThread(dAllocateMaskAll);
+  }
+  ~OdeLibrary() {
+    std::lock_guard<std::mutex> lock(mutex());
+    if (--count() == 0) dCloseODE();
+  }
+  OdeLibrary(const OdeLibrary&) = delete;
+  OdeLibrary& operator=(const OdeLibrary&) = delete;
+
+ private:
+  static std::mutex& mutex() {
+    static std::mutex m;
+    return m;
+  }
+  static int& count() {
+    static int n = 0;
+    return n;
+  }
+};
+
+// What a robot geom is, stored as its geom data (floor geoms have none).
+struct GeomTag {
+  int leg;   // -1 for the body
+  int link;  // 0 thigh, 1 shin, 2 paw
+};
+
+constexpr int kMaxContactPoints = 64;
+
+}  // namespace
+
+struct Simulation::Ode {
+  OdeLibrary library;  // first member: released last
+  dWorldID world = nullptr;
+  dSpaceID robot_space = nullptr;
+  dSpaceID floor_space = nullptr;
+  dJointGroupID contacts = nullptr;
+  dBodyID body = nullptr;
+  std::array<std::array<dBodyID, 3>, kLegs> links{};
+  std::array<dJointID, kJoints> hinges{};
+  GeomTag body_tag{-1, -1};
+  std::array<std::array<GeomTag, 3>, kLegs> link_tags{};
+
+  ~Ode() {
+    if (contacts) dJointGroupDestroy(contacts);
+    if (robot_space) dSpaceDestroy(robot_space);  // destroys its geoms
+    if (floor_space) dSpaceDestroy(floor_space);
+    if (world) dWorldDestroy(world);  // destroys bodies and joints
+  }
+};
+
+Simulation::Simulation(const RobotModel& model, const SimulationOptions& options, const Angles& start_pose)
+    : model_(model), options_(options), ode_(std::make_unique<Ode>()) {
+  const double h = options.physics_step;
+  if (!(h > 0) || !std::isfinite(h)) throw std::invalid_argument("physics step must be positive");
+  const ContactModel& c = model.contact;
+  if (c.max_points < 1 || c.max_points > kMaxContactPoints)
+    throw std::invalid_argument("contact points per pair must be in 1.." + std::to_string(kMaxContactPoints));
+  if (!(c.friction >= 0)) throw std::invalid_argument("friction must not be negative");
+  if (!(c.stiffness > 0) || !(c.damping >= 0)) throw std::invalid_argument("contact stiffness must be positive");
+  if (!(options.payload >= 0)) throw std::invalid_argument("payload must not be negative");
+  if (!(options.motor_scale >= 0)) throw std::invalid_argument("motor scale must not be negative");
+  if (!(options.rough.max_height >= 0)) throw std::invalid_argument("rough floor height must not be negative");
+  for (double a : start_pose)
+    if (!std::isfinite(a)) throw std::invalid_argument("start pose is not finite");
+  // Spring-damper per contact point, as ERP/CFM for this step.
+  soft_erp_ = h * c.stiffness / (h * c.stiffness + c.damping);
+  soft_cfm_ = 1.0 / (h * c.stiffness + c.damping);
+
+  Ode& o = *ode_;
+  o.world = dWorldCreate();
+  dWorldSetGravity(o.world, 0, -model.gravity, 0);
+  dWorldSetERP(o.world, c.world_erp);
+  dWorldSetCFM(o.world, c.world_cfm);
+  dWorldSetContactSurfaceLayer(o.world, c.surface_layer);
+  dWorldSetContactMaxCorrectingVel(o.world, c.max_correcting_velocity);
+  dWorldSetAutoDisableFlag(o.world, 0);
+  o.robot_space = dSimpleSpaceCreate(nullptr);
+  o.floor_space = dHashSpaceCreate(nullptr);
+  o.contacts = dJointGroupCreate(0);
+  build_floor();
+
+  auto make_box = [&](const Size3& size, double mass, const std::array<double, 3>& at, GeomTag* tag) {
+    dBodyID b = dBodyCreate(o.world);
+    dMass m;
+    dMassSetBoxTotal(&m, mass, size.x, size.y, size.z);
+    dBodySetMass(b, &m);
+    dBodySetPosition(b, at[0], at[1], at[2]);
+    dGeomID g = dCreateBox(o.robot_space, size.x, size.y, size.z);
+    dGeomSetBody(g, b);
+    dGeomSetData(g, tag);
+    return b;
+  };
+  // All-zero pose, body centre at the origin: legs straight down.
+  o.body = make_box(model.body, model.body_mass + options.payload, {0, 0, 0}, &o.body_tag);
+  const double l1 = model.thigh_length(), l2 = model.shin_length();
+  const Size3* sizes[3] = {&model.thigh, &model.shin, &model.paw};
+  const double masses[3] = {model.thigh_mass, model.shin_mass, model.paw_mass};
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const auto hip = model.hip_position(leg);
+    const double joint_y[3] = {hip[1], hip[1] - l1, hip[1] - l1 - l2};
+    const double centre_y[3] = {hip[1] - l1 / 2, hip[1] - l1 - l2 / 2, hip[1] - l1 - l2 - model.paw.y / 2};
+    dBodyID parent = o.body;
+    for (int k = 0; k < 3; ++k) {
+      o.link_tags[leg][k] = GeomTag{leg, k};
+      dBodyID b = make_box(*sizes[k], masses[k], {hip[0], centre_y[k], hip[2]}, &o.link_tags[leg][k]);
+      o.links[leg][k] = b;
+      dJointID j = dJointCreateHinge(o.world, nullptr);
+      dJointAttach(j, b, parent);  // child first: the angle is the child's rotation
+      dJointSetHingeAnchor(j, hip[0], joint_y[k], hip[2]);
+      dJointSetHingeAxis(j, 0, 0, 1);
+      const Range r = model.limit(leg, k);
+      dJointSetHingeParam(j, dParamLoStop, r.lo);
+      dJointSetHingeParam(j, dParamHiStop, r.hi);
+      o.hinges[joint_index(leg, k)] = j;
+      parent = b;
+    }
+  }
+  place(start_pose);
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::build_floor() {
+  Ode& o = *ode_;
+  dCreatePlane(o.floor_space, 0, 1, 0, 0);
+  const RoughFloor& r = options_.rough;
+  if (r.max_height <= 0) return;
+  if (r.boxes < 0 || !(r.min_footprint > 0) || r.max_footprint < r.min_footprint || !(r.x_max > r.x_min) ||
+      !(r.z_half_width > 0))
+    throw std::invalid_argument("bad rough floor parameters");
+  // Own mapping from the 64-bit engine, so a seed gives the same floor with
+  // any standard library.
+  std::mt19937_64 rng(r.seed);
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * ((rng() >> 11) * 0x1.0p-53); };
+  int placed = 0;
+  for (long tries = 0; placed < r.boxes && tries < 100L * r.boxes + 1000; ++tries) {
+    const double sx = uniform(r.min_footprint, r.max_footprint), sz = uniform(r.min_footprint, r.max_footprint);
+    const double height = uniform(0.2 * r.max_height, r.max_height);
+    const double x = uniform(r.x_min, r.x_max), z = uniform(-r.z_half_width, r.z_half_width);
+    // Keep the start area flat: no part of the box within flat_radius.
+    const double dx = std::max(0.0, std::abs(x) - sx / 2), dz = std::max(0.0, std::abs(z) - sz / 2);
+    if (std::hypot(dx, dz) < r.flat_radius) continue;
+    dGeomID g = dCreateBox(o.floor_space, sx, height, sz);
+    dGeomSetPosition(g, x, height / 2, z);
+    ++placed;
+  }
+}
+
+void Simulation::place(const Angles& pose) {
+  Ode& o = *ode_;
+  const RobotModel& m = model_;
+  // Lowest paw point relative to the body centre, body level.
+  double lowest = 0;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const double* q = &pose[joint_index(leg, 0)];
+    const double a1 = q[0], a2 = a1 + q[1], a3 = a2 + q[2];
+    const double ankle_y = m.hip_y - m.thigh_length() * std::cos(a1) - m.shin_length() * std::cos(a2);
+    const double bottom = ankle_y - m.paw.y * std::cos(a3) - m.paw.x / 2 * std::abs(std::sin(a3));
+    lowest = std::min(lowest, bottom);
+  }
+  const double body_y = options_.start_clearance - lowest;
+  dBodySetPosition(o.body, 0, body_y, 0);
+  dMatrix3 R;
+  dRSetIdentity(R);
+  dBodySetRotation(o.body, R);
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const auto hip = m.hip_position(leg);
+    double x = hip[0], y = body_y + hip[1];
+    double a = 0;
+    const double lengths[3] = {m.thigh_length(), m.shin_length(), m.paw.y};
+    for (int k = 0; k < 3; ++k) {
+      a += pose[joint_index(leg, k)];
+      const double s = std::sin(a), c = std::cos(a);
+      dBodySetPosition(o.links[leg][k], x + lengths[k] / 2 * s, y - lengths[k] / 2 * c, hip[2]);
+      dRFromAxisAndAngle(R, 0, 0, 1, a);
+      dBodySetRotation(o.links[leg][k], R);
+      x += lengths[k] * s;
+      y -= lengths[k] * c;
+    }
+  }
+}
+
+void Simulation::set_motor(int joint, double velocity, double max_force) {
+  dJointID j = ode_->hinges.at(joint);
+  dJointSetHingeParam(j, dParamVel, velocity);
+  dJointSetHingeParam(j, dParamFMax, max_force * options_.motor_scale);
+}
+
+double Simulation::time() const { return options_.start_time + steps_ * options_.physics_step; }
+
+void Simulation::near_callback(void* data, dxGeom* o1, dxGeom* o2) {
+  static_cast<Simulation*>(data)->collide_pair(o1, o2);
+}
+
+void Simulation::collide_pair(dxGeom* o1, dxGeom* o2) {
+  if (dGeomIsSpace(o1) || dGeomIsSpace(o2)) {
+    dSpaceCollide2(o1, o2, this, &Simulation::near_callback);
+    return;
+  }
+  const GeomTag* tag = static_cast<const GeomTag*>(dGeomGetData(o1));
+  if (!tag) tag = static_cast<const GeomTag*>(dGeomGetData(o2));
+  const ContactModel& c = model_.contact;
+  dContact contact[kMaxContactPoints];
+  const int n = dCollide(o1, o2, c.max_points, &contact[0].geom, sizeof(dContact));
+  if (n == 0) return;
+  Ode& o = *ode_;
+  for (int i = 0; i < n; ++i) {
+    dSurfaceParameters& s = contact[i].surface;
+    s.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+    s.mu = c.friction;
+    s.soft_erp = soft_erp_;
+    s.soft_cfm = soft_cfm_;
+    dJointID j = dJointCreateContact(o.world, o.contacts, &contact[i]);
+    dJointAttach(j, dGeomGetBody(o1), dGeomGetBody(o2));
+  }
+  contact_points_ += n;
+  if (!tag) return;
+  if (tag->leg < 0)
+    body_contact_ = true;
+  else if (tag->link == 2)
+    bumpers_[tag->leg] = true;
+}
+
+void Simulation::step() {
+  Ode& o = *ode_;
+  const double h = options_.physics_step;
+  const double t = time();
+  if (!push_done_ && options_.push.time >= 0 && t + h / 2 >= options_.push.time) {
+    dBodyAddForce(o.body, 0, 0, options_.push.impulse / h);
+    push_done_ = true;
+  }
+  bumpers_ = {};
+  body_contact_ = false;
+  contact_points_ = 0;
+  dSpaceCollide2(reinterpret_cast<dGeomID>(o.robot_space), reinterpret_cast<dGeomID>(o.floor_space), this,
+                 &Simulation::near_callback);
+  dWorldStep(o.world, h);
+  dJointGroupEmpty(o.contacts);
+  ++steps_;
+  auto finite = [](dBodyID b) {
+    const dReal* p = dBodyGetPosition(b);
+    const dReal* v = dBodyGetLinearVel(b);
+    return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) && std::isfinite(v[0]) &&
+           std::isfinite(v[1]) && std::isfinite(v[2]);
+  };
+  bool ok = finite(o.body);
+  for (const auto& leg : o.links)
+    for (dBodyID b : leg) ok = ok && finite(b);
+  if (!ok) {
+    char text[160];
+    std::snprintf(text, sizeof text, "simulation state is not finite at t = %.3f s (physics step %ld)", time(),
+                  steps_);
+    throw SimulationError(text);
+  }
+}
+
+Angles Simulation::joint_angles() const {
+  Angles a{};
+  for (int i = 0; i < kJoints; ++i) a[i] = dJointGetHingeAngle(ode_->hinges[i]);
+  return a;
+}
+
+namespace {
+Pose pose_of(dBodyID b) {
+  Pose p;
+  const dReal* pos = dBodyGetPosition(b);
+  const dReal* R = dBodyGetRotation(b);  // 3x4, row-major
+  for (int i = 0; i < 3; ++i) {
+    p.position[i] = pos[i];
+    for (int j = 0; j < 3; ++j) p.rotation[3 * i + j] = R[4 * i + j];
+  }
+  return p;
+}
+}  // namespace
+
+Pose Simulation::body_pose() const { return pose_of(ode_->body); }
+
+std::vector<LinkPose> Simulation::link_poses() const {
+  static const char* const link_names[3] = {"thigh", "shin", "paw"};
+  std::vector<LinkPose> poses;
+  poses.push_back({"body", pose_of(ode_->body)});
+  for (int leg = 0; leg < kLegs; ++leg)
+    for (int k = 0; k < 3; ++k)
+      poses.push_back({std::string(leg_name(leg)) + " " + link_names[k], pose_of(ode_->links[leg][k])});
+  return poses;
+}
+
+Attitude attitude(const Pose& pose) {
+  const auto& R = pose.rotation;
+  // Forward axis = body -x, left axis = body +z, as world vectors.
+  const double fx = -R[0], fy = -R[3], fz = -R[6];
+  const double ly = R[5];
+  return {std::asin(std::clamp(ly, -1.0, 1.0)), std::asin(std::clamp(fy, -1.0, 1.0)), std::atan2(fz, -fx)};
+}
+
+}  // namespace robot

@@ -1,0 +1,124 @@
+#pragma once
+// The ODE world built from a RobotModel: 13 boxes (body, and thigh, shin, paw
+// per leg), 12 hinges about the lateral axis with the paper's limits as stops,
+// a floor plane and optional static floor boxes. The robot is created in the
+// all-zero pose (so that ODE's zero angle is "leg straight down, paw level"),
+// then moved to the start pose. Contacts per KNOWN-GOOD §6: dContactApprox1
+// with soft ERP/CFM derived from the per-point stiffness and damping and the
+// step; the robot's geoms in their own simple space, the floor in a hash
+// space, collided with dSpaceCollide2 (no self-collision).
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "lib/robot/robot_model.h"
+
+struct dxGeom;  // ODE's geom type (dGeomID is dxGeom*)
+
+namespace robot {
+
+// A scatter of static boxes on the floor (KNOWN-GOOD §8): footprints uniform
+// in [min_footprint, max_footprint], heights uniform in [0.2 H, H], centres
+// uniform over the strip, none within flat_radius of the start position.
+struct RoughFloor {
+  double max_height = 0;  // H, m; 0 = flat floor
+  int boxes = 1000;
+  double min_footprint = 0.10, max_footprint = 0.30;  // m
+  double x_min = -25.5, x_max = 1.0;                  // m, along the path (toward -x)
+  double z_half_width = 1.5;                          // m
+  double flat_radius = 0.6;                           // m, around the start
+  std::uint64_t seed = 1;
+};
+
+// One physics step of force impulse/h on the body centre.
+struct LateralPush {
+  double time = -1;     // s (simulation clock, see start_time); < 0 = none
+  double impulse = 0;   // N·s along +z (left); negative = toward -z
+};
+
+struct SimulationOptions {
+  double physics_step = 0.005;   // s, one dWorldStep
+  double start_time = 0;         // s, the clock at construction
+  double start_clearance = 0.002;  // m, lowest paw point above the floor at start
+  // Disturbances.
+  double payload = 0;        // kg added to the body
+  double motor_scale = 1;    // multiplies every motor's maximum force
+  LateralPush push;
+  RoughFloor rough;
+};
+
+struct Pose {
+  std::array<double, 3> position;  // m, world
+  std::array<double, 9> rotation;  // row-major body-to-world matrix
+};
+
+struct LinkPose {
+  std::string name;  // "body", "FL thigh", ...
+  Pose pose;
+};
+
+// Thrown when the state becomes non-finite; the message names the time and step.
+class SimulationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Simulation {
+ public:
+  // Throws std::invalid_argument for bad options (non-positive step, ...).
+  Simulation(const RobotModel& model, const SimulationOptions& options, const Angles& start_pose);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  // Motor command of joint i for the next steps: target velocity (rad/s) and
+  // maximum force (N·m, before motor_scale).
+  void set_motor(int joint, double velocity, double max_force);
+  // One physics step: push (if due), collision, dWorldStep. Throws
+  // SimulationError when the state is not finite afterwards.
+  void step();
+
+  double time() const;
+  long steps() const { return steps_; }
+  double physics_step() const { return options_.physics_step; }
+  const RobotModel& model() const { return model_; }
+  const SimulationOptions& options() const { return options_; }
+
+  Angles joint_angles() const;
+  // Contact of each paw with the floor in the last physics step.
+  const Bumpers& bumpers() const { return bumpers_; }
+  // Contact of the body box with the floor in the last physics step.
+  bool body_floor_contact() const { return body_contact_; }
+  int contact_points() const { return contact_points_; }
+  Pose body_pose() const;
+  std::vector<LinkPose> link_poses() const;
+
+ private:
+  struct Ode;
+  static void near_callback(void* data, dxGeom* o1, dxGeom* o2);
+  void collide_pair(dxGeom* o1, dxGeom* o2);
+  void build_floor();
+  void place(const Angles& pose);
+
+  RobotModel model_;
+  SimulationOptions options_;
+  std::unique_ptr<Ode> ode_;
+  long steps_ = 0;
+  bool push_done_ = false;
+  Bumpers bumpers_{};
+  bool body_contact_ = false;
+  int contact_points_ = 0;
+  double soft_erp_ = 0, soft_cfm_ = 0;
+};
+
+// Roll (about the walking axis, left side up positive), pitch (nose up
+// positive) and yaw (about +y; 0 = heading toward -x), in rad.
+struct Attitude {
+  double roll, pitch, yaw;
+};
+Attitude attitude(const Pose& pose);
+
+}  // namespace robot

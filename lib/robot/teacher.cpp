@@ -1,0 +1,42 @@
+#include "lib/robot/teacher.h"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace robot {
+
+Teacher::Teacher(const RobotModel& model, const TeacherOptions& options)
+    : model_(model), options_(options), gait_(options.gait), ik_(model, options.ik) {
+  // Fine enough to catch any reach problem between control steps.
+  const int samples = 400;
+  for (int leg = 0; leg < kLegs; ++leg)
+    for (int i = 0; i < samples; ++i) {
+      try {
+        analytic_leg_ik(model, leg, gait_.paw_target(leg, options.gait.period * i / samples));
+      } catch (const std::domain_error& e) {
+        throw std::invalid_argument(std::string("gait cannot be followed: ") + e.what());
+      }
+    }
+  start_pose_ = targets_at(0);
+}
+
+Angles Teacher::targets_at(double t) {
+  Angles a{};
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const PawPoint target = gait_.paw_target(leg, t);
+    const LegIkResult r = ik_.solve(leg, target);
+    ++statistics_.solves;
+    statistics_.evaluations += r.evaluations;
+    statistics_.max_sole_error = std::max(statistics_.max_sole_error, r.sole_error);
+    if (r.sole_error > options_.max_sole_error) {
+      std::ostringstream s;
+      s << "IK missed the " << leg_name(leg) << " paw target at t = " << t << " s by " << r.sole_error * 1000
+        << " mm";
+      throw std::runtime_error(s.str());
+    }
+    for (int j = 0; j < kJointsPerLeg; ++j) a[joint_index(leg, j)] = r.angles[j];
+  }
+  return a;
+}
+
+}  // namespace robot

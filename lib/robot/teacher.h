@@ -1,0 +1,47 @@
+#pragma once
+// The teacher: each control step, the paper's ellipse targets at the gait
+// time, turned into joint angles by the leg IK.
+#include "lib/robot/controller.h"
+#include "lib/robot/gait.h"
+#include "lib/robot/ik.h"
+
+namespace robot {
+
+struct TeacherOptions {
+  GaitOptions gait;
+  IkOptions ik;
+  // A Powell solution further than this from its paw target is an error.
+  double max_sole_error = 1e-3;  // m
+};
+
+struct IkStatistics {
+  long solves = 0;
+  long evaluations = 0;
+  double max_sole_error = 0;  // m
+};
+
+class Teacher : public Controller {
+ public:
+  // Checks the whole cycle with the closed-form IK first, so an unreachable
+  // gait (e.g. y0 too low) fails here: std::invalid_argument naming the leg and
+  // the target.
+  Teacher(const RobotModel& model, const TeacherOptions& options);
+  Angles targets(const Observation& observation) override { return targets_at(observation.time); }
+  // Joint targets for gait time t. Throws std::runtime_error when the IK
+  // misses the target by more than max_sole_error.
+  Angles targets_at(double t);
+  // The pose at gait time 0, to hold while settling.
+  const Angles& start_pose() const { return start_pose_; }
+  const IkStatistics& statistics() const { return statistics_; }
+  const Gait& gait() const { return gait_; }
+
+ private:
+  RobotModel model_;
+  TeacherOptions options_;
+  Gait gait_;
+  Ik ik_;
+  Angles start_pose_{};
+  IkStatistics statistics_;
+};
+
+}  // namespace robot
