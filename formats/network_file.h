@@ -9,6 +9,7 @@
 // emits them in memory order, so load followed by save matches SNNS.
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -100,12 +101,41 @@ struct NetworkFile {
   std::vector<Translation3D> translations;
 };
 
-// Parses a whole network file. Throws snns::FileError.
+// Parses a whole network file as SNNS 4.3's loader does, including its
+// silent stop at an unknown line between sections. Throws snns::FileError
+// (SNNS's message, then what exactly is wrong). A file that yields no units
+// is refused too ("No Units defined"): SNNS loads it but cannot save it, and
+// nothing can be done with such a net.
 NetworkFile read_network_file(std::string_view text, const std::string& file_name);
 
+// Where SNNS's save fails because a table row would exceed 250 characters.
+// SNNS leaves a truncated file behind; we write nothing, but keep the text
+// SNNS would have left (everything before the failing section) for tests.
+class NetworkSaveError : public std::runtime_error {
+ public:
+  NetworkSaveError(const std::string& message, std::string partial_text)
+      : std::runtime_error(message), partial_text_(std::move(partial_text)) {}
+  const std::string& partial_text() const { return partial_text_; }
+
+ private:
+  std::string partial_text_;
+};
+
 // The file SNNS writes for the net; `generated_at` is the 24-character ctime
-// text (see timestamp.h). Throws std::runtime_error where SNNS's save fails
-// (a row longer than 250 characters).
+// text (see timestamp.h). Throws NetworkSaveError where SNNS's save fails
+// (a row longer than 250 characters) and std::invalid_argument for a net SNNS
+// cannot hold (no units, a link to a unit that does not exist).
 std::string write_network_file(const NetworkFile& net, const std::string& generated_at);
+
+// The sites of a unit in the unit's own order: an untyped unit's `sites`, or
+// for a typed unit its type's sites in the order SNNS gives them to the unit
+// (the reverse of the type's memory order, i.e. the type row's file order).
+std::vector<std::string> unit_site_order(const NetworkFile& net, const Unit& unit);
+
+// Reverses every list that loading reverses (links, site and type tables,
+// site lists), turning memory order into file order and back. Writing after
+// this gives a file in the order it was read: not what SNNS does, but a
+// layout that load-reverse-save leaves unchanged.
+void reverse_list_order(NetworkFile& net);
 
 }  // namespace snns
