@@ -269,7 +269,10 @@ class Parser {
 
  private:
   [[noreturn]] void fail(const Token& at, const std::string& message) const {
-    if (at.kind == Tok::End) throw FileError(file_, at.line, message + " at end of file");
+    if (at.kind == Tok::End)
+      throw FileError(file_, at.line,
+                      message.find("end of file") == std::string::npos ? message + " at end of file"
+                                                                       : message);
     throw FileError(file_, at.line, message, std::string(at.text));
   }
   [[noreturn]] void syntax_error(const Token& at) const { fail(at, "syntax error"); }
