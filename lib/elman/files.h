@@ -1,0 +1,25 @@
+#pragma once
+// Reading nets and patterns for the tools: the file model, plus the checked
+// Elman view of it.
+#include <string>
+
+#include "formats/network_file.h"
+#include "lib/elman/network.h"
+#include "lib/elman/training.h"
+
+namespace elman {
+
+struct LoadedNet {
+  std::string name;  // for messages
+  snns::NetworkFile file;
+  ElmanNetwork net;
+};
+
+// `text` is the file's content, `name` its name for messages.
+LoadedNet load_net(const std::string& text, const std::string& name);
+PatternData load_patterns(const std::string& text, const std::string& name);
+
+// The net file for `net` in `state`, as SNNS's saveNet writes it.
+std::string net_text(const LoadedNet& loaded, const ElmanNetwork& net, const NetState& state);
+
+}  // namespace elman

@@ -1,2 +1,0 @@
-// Placeholder until the Elman library lands.
-namespace elman {}

@@ -1,0 +1,199 @@
+// elman-train: trains an Elman/Jordan net with SNNS's JE_ learning functions,
+// as a batchman script of loadNet, setLearnFunc, [initNet], trainNet() per
+// cycle, testNet() on a validation set would.
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <iostream>
+#include <limits>
+#include <optional>
+
+#include "formats/number_text.h"
+#include "formats/result_file.h"
+#include "formats/timestamp.h"
+#include "lib/cli/io.h"
+#include "lib/cli/tool.h"
+#include "lib/elman/arguments.h"
+#include "lib/elman/files.h"
+#include "lib/elman/init.h"
+#include "lib/elman/order.h"
+#include "lib/elman/training.h"
+
+namespace {
+
+using namespace elman;
+namespace po = cli::po;
+
+std::string checkpoint_name(const std::string& pattern, int cycle) {
+  if (pattern.find('%') == std::string::npos) throw cli::UsageError("--save-pattern needs a %d-style field");
+  char buffer[4096];
+  int n = std::snprintf(buffer, sizeof buffer, pattern.c_str(), cycle);
+  if (n < 0 || static_cast<size_t>(n) >= sizeof buffer) throw cli::UsageError("bad --save-pattern");
+  return buffer;
+}
+
+std::string result_text(const ElmanNetwork& net, const NetState& state, const PatternData& patterns) {
+  JeOrderState order = je_order_continue(net, state);
+  ResultOptions options;
+  options.include_input = options.include_target = true;
+  return snns::write_result_file(result_file(net, order, patterns, options), snns::generated_at_now());
+}
+
+std::string g9(double v) { return snns::printf_text("%.9g", v); }
+
+void run(const po::variables_map& vm) {
+  const std::string learn_name = vm["learn-func"].as<std::string>();
+  const std::vector<float> learn_params = vm["learn-params"].as<std::vector<float>>();
+  const int cycles = vm["cycles"].as<int>();
+  if (cycles < 0) throw cli::UsageError("--cycles must not be negative");
+  const bool has_test = vm.count("test") != 0;
+  const int test_interval = vm["test-interval"].as<int>();
+  if (test_interval < 1) throw cli::UsageError("--test-interval must be at least 1");
+  const std::string keep = vm["keep"].as<std::string>();
+  if (keep != "last" && keep != "best") throw cli::UsageError("--keep is last or best");
+  if (keep == "best" && !has_test) throw cli::UsageError("--keep best needs --test");
+  if (vm.count("test-res") && !has_test) throw cli::UsageError("--test-res needs --test");
+  const int save_every = vm["save-every"].as<int>();
+  if (save_every < 0) throw cli::UsageError("--save-every must not be negative");
+  if (save_every > 0 && !vm.count("save-pattern")) throw cli::UsageError("--save-every needs --save-pattern");
+  if (vm.count("init-func") && vm["init-func"].as<std::string>() != "JE_Weights")
+    throw std::runtime_error("init function not supported: " + vm["init-func"].as<std::string>() +
+                             " (JE_Weights is)");
+  if (vm.count("init-params") && !vm.count("init-func")) throw cli::UsageError("--init-params needs --init-func");
+  if (vm.count("init-net") && !vm.count("init-func")) throw cli::UsageError("--init-net needs --init-func");
+
+  // Everything is read and checked before anything is written.
+  LearnSpec spec = LearnSpec::from_snns(learn_name, learn_params);
+  cli::InputText net_input = cli::read_input(vm["net"].as<std::string>());
+  LoadedNet loaded = load_net(net_input.text, net_input.name);
+  loaded.file.learning_function = spec.name();
+  loaded.file.update_function = "JE_Order";
+  cli::InputText pattern_input = cli::read_input(vm["patterns"].as<std::string>());
+  PatternData train = load_patterns(pattern_input.text, pattern_input.name);
+  check_fits(loaded.net, train, pattern_input.name);
+  PatternData test;
+  if (has_test) {
+    cli::InputText test_input = cli::read_input(vm["test"].as<std::string>());
+    test = load_patterns(test_input.text, test_input.name);
+    check_fits(loaded.net, test, test_input.name);
+  }
+  if (auto* o = std::get_if<RpropOptions>(&spec.options)) {
+    check_rprop_block_size(*o, train.count);
+    if (has_test) check_rprop_block_size(*o, test.count);
+  }
+  std::optional<JeWeightsOptions> init;
+  if (vm.count("init-func"))
+    init = JeWeightsOptions::from_snns(vm.count("init-params") ? vm["init-params"].as<std::vector<float>>()
+                                                               : std::vector<float>{});
+
+  ElmanNetwork net = loaded.net;
+  NetState state = net.loaded_state();
+  Trainer trainer(spec, vm.count("fast") != 0);
+  if (init) {
+    // Like setSeed(n); without a seed SNNS seeds from the clock.
+    const long seed = vm.count("seed") ? vm["seed"].as<long>() : static_cast<long>(std::time(nullptr));
+    Drand48 random(seed);
+    je_weights(net, state, *init, random);
+    trainer.network_initialised();
+    if (vm.count("init-net")) cli::write_output(vm["init-net"].as<std::string>(), net_text(loaded, net, state));
+  }
+
+  std::string log = std::string("cycle\tSSE\tMSE\tSSEPU") + (has_test ? "\ttest_SSE\ttest_MSE\ttest_SSEPU" : "") + "\n";
+  const int outputs = static_cast<int>(net.outputs.size());
+  double best_sse = std::numeric_limits<double>::infinity();
+  std::string best_net;
+  const bool progress = isatty(2) && !vm.count("quiet");
+  const auto started = std::chrono::steady_clock::now();
+  auto last_progress = started;
+  bool progress_shown = false;
+  Errors last{};
+  std::string final_net;
+  std::string train_res;
+  for (int cycle = 1; cycle <= cycles; ++cycle) {
+    last = Errors::of(trainer.train_cycle(net, state, train), train.count, outputs);
+    log += std::to_string(cycle) + "\t" + g9(last.sse) + "\t" + g9(last.mse) + "\t" + g9(last.ssepu);
+    if (save_every > 0 && cycle % save_every == 0)
+      cli::write_output(checkpoint_name(vm["save-pattern"].as<std::string>(), cycle), net_text(loaded, net, state));
+    const bool last_cycle = cycle == cycles;
+    std::string snapshot;
+    if (last_cycle || keep == "best") snapshot = net_text(loaded, net, state);
+    if (last_cycle) {
+      final_net = snapshot;
+      // saveResult continues from the state the last cycle left (ELMAN.md §8).
+      if (vm.count("res")) train_res = result_text(net, state, train);
+    }
+    if (has_test && (cycle % test_interval == 0 || last_cycle)) {
+      Errors t = Errors::of(trainer.test(net, state, test), test.count, outputs);
+      log += "\t" + g9(t.sse) + "\t" + g9(t.mse) + "\t" + g9(t.ssepu);
+      if (t.sse < best_sse) {
+        best_sse = t.sse;
+        best_net = snapshot;
+      }
+      if (last_cycle && vm.count("test-res"))
+        cli::write_output(vm["test-res"].as<std::string>(), result_text(net, state, test));
+    } else if (has_test) {
+      log += "\t\t\t";
+    }
+    log += "\n";
+    const auto now = std::chrono::steady_clock::now();
+    if (progress && now - started > std::chrono::seconds(2) && now - last_progress > std::chrono::milliseconds(200)) {
+      last_progress = now;
+      progress_shown = true;
+      std::fprintf(stderr, "\rcycle %d/%d  SSE %g   ", cycle, cycles, last.sse);
+    }
+  }
+  if (progress_shown) std::fprintf(stderr, "\r%60s\r", "");
+  if (cycles == 0) final_net = net_text(loaded, net, state);
+  if (vm.count("res")) {
+    if (cycles == 0) train_res = result_text(net, state, train);
+    cli::write_output(vm["res"].as<std::string>(), train_res);
+  }
+  if (vm.count("log")) cli::write_output(vm["log"].as<std::string>(), log);
+  if (vm.count("output")) cli::write_output(vm["output"].as<std::string>(), keep == "best" ? best_net : final_net);
+  if (!vm.count("quiet") && cycles > 0)
+    std::fprintf(stderr, "cycle %d: SSE %g MSE %g SSEPU %g\n", cycles, last.sse, last.mse, last.ssepu);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  po::options_description options("Options");
+  options.add_options()
+      ("net", po::value<std::string>()->required(), "the net to train (.net, '-' for stdin)")
+      ("patterns", po::value<std::string>()->required(), "training patterns (.pat, '-' for stdin)")
+      ("test", po::value<std::string>(), "validation patterns, tested as SNNS's testNet()")
+      ("test-interval", po::value<int>()->default_value(1), "test every K cycles (and after the last)")
+      ("keep", po::value<std::string>()->default_value("last"), "net to write with -o: last, or best (lowest test SSE)")
+      ("learn-func", po::value<std::string>()->required(), "JE_Rprop, JE_BP, JE_BP_Momentum or JE_Quickprop")
+      ("learn-params", po::value<std::vector<float>>()->multitoken()->composing()->default_value({}, ""),
+       "SNNS's positional parameters (unset ones are 0, as in batchman)")
+      ("init-func", po::value<std::string>(), "JE_Weights: initialise before training (else the file's weights)")
+      ("init-params", po::value<std::vector<float>>()->multitoken()->composing(), "JE_Weights' 5 parameters: min max self other act")
+      ("seed", po::value<long>(), "random seed, as setSeed(S) (default: the clock)")
+      ("init-net", po::value<std::string>(), "write the net right after initialisation")
+      ("cycles", po::value<int>()->required(), "number of trainNet() cycles")
+      ("fast", "JE_Rprop/JE_Quickprop: batched float gradient, not bit-identical to SNNS")
+      ("output,o", po::value<std::string>(), "write the trained net here ('-' for stdout)")
+      ("log", po::value<std::string>(), "per-cycle errors as TSV ('-' for stdout)")
+      ("save-every", po::value<int>()->default_value(0), "write the net every K cycles")
+      ("save-pattern", po::value<std::string>(), "file name for --save-every, e.g. ckpt_%04d.net")
+      ("res", po::value<std::string>(), "after training, the training set's result file (as saveResult)")
+      ("test-res", po::value<std::string>(), "after the final test, the test set's result file")
+      ("quiet", "no summary or progress on stderr");
+  cli::ToolInfo info{
+      "elman-train", "elman-train --net FILE --patterns FILE --learn-func NAME --cycles N [options]",
+      "Trains an Elman or Jordan net with SNNS 4.3's JE_ learning functions, reproducing SNNS's per-cycle "
+      "errors and weights bit for bit. Without --init-func training starts from the file's weights, as SNNS "
+      "after loadNet without initNet.",
+      "The log has the columns cycle SSE MSE SSEPU (and test_SSE test_MSE test_SSEPU on tested cycles), values\n"
+      "as %.9g. Result files include inputs and teaching outputs, as saveResult(FILE, 1, PAT, TRUE, TRUE).\n"
+      "--res continues from the state the last cycle left, --test-res from the state the final test left,\n"
+      "as SNNS's saveResult does.\n"
+      "--fast gives up bit-identity with SNNS: sums are reordered and batched over patterns, activations use\n"
+      "float approximations, so errors and weights differ in the last bits and trajectories drift apart over\n"
+      "many cycles (final errors stay close). JE_BP and JE_BP_Momentum learn online and ignore --fast.\n"};
+  elman::NumberArguments args(argc, argv, {"learn-params", "init-params"});
+  return cli::run_tool(info, args.argc(), args.argv(), options, {}, run);
+}
