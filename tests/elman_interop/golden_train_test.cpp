@@ -1,0 +1,165 @@
+// Every case in shared/golden/train, run through the tools with the case's
+// settings, against what SNNS 4.3 wrote.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "support/test_support.h"
+
+namespace {
+
+using test_support::read_file;
+using test_support::run;
+using test_support::shared_path;
+using test_support::tool_path;
+using test_support::without_timestamps;
+
+std::map<std::string, std::string> read_case(const std::string& dir) {
+  std::map<std::string, std::string> kv;
+  std::istringstream in(read_file(dir + "/case.txt"));
+  std::string line;
+  while (std::getline(in, line)) {
+    size_t eq = line.find('=');
+    if (eq != std::string::npos) kv[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  return kv;
+}
+
+std::string spaces(std::string list) {
+  for (char& c : list)
+    if (c == ',') c = ' ';
+  return list;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) out.push_back(line);
+  return out;
+}
+
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::string f;
+  std::istringstream in(line);
+  while (std::getline(in, f, '\t')) out.push_back(f);
+  if (!line.empty() && line.back() == '\t') out.push_back("");
+  return out;
+}
+
+std::string g(const std::string& text) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%g", std::stod(text));
+  return buffer;
+}
+
+class GoldenTrain : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GoldenTrain, ToolsReproduceSnns) {
+  REQUIRE_SHARED();
+  const std::string dir = shared_path("golden/train/" + GetParam());
+  auto kv = read_case(dir);
+  const std::string out = test_support::temp_dir();
+  std::string cmd = tool_path("elman-train") + " --quiet --net " + dir + "/start.net --patterns " + dir + "/" +
+                    kv["train"] + " --learn-func " + kv["learn_func"] + " --learn-params " + spaces(kv["learn_params"]) +
+                    " --cycles " + kv["cycles"] + " --save-every 1 --save-pattern " + out + "/trained_%d.net --log " +
+                    out + "/log.tsv --res " + out + "/train.res -o " + out + "/final.net";
+  const bool has_test = kv.count("test") != 0;
+  if (has_test)
+    cmd += " --test " + dir + "/" + kv["test"] + " --test-interval " + kv["cycles"] + " --test-res " + out + "/test.res";
+  if (kv.count("init_func"))
+    cmd += " --init-func " + kv["init_func"] + " --init-params " + spaces(kv["init_params"]) + " --seed " + kv["seed"] +
+           " --init-net " + out + "/init.net";
+  auto result = run(cmd);
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+
+  // errors.tsv: every cycle, and the test row, as %g strings.
+  auto golden = lines(read_file(dir + "/errors.tsv"));
+  auto ours = lines(read_file(out + "/log.tsv"));
+  const int cycles = std::stoi(kv["cycles"]);
+  ASSERT_EQ(static_cast<int>(ours.size()), cycles + 1);
+  for (int c = 1; c <= cycles; ++c) {
+    auto gf = fields(golden[c]), of = fields(ours[c]);
+    ASSERT_GE(of.size(), 4u);
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(k == 0 ? of[0] : g(of[k]), gf[k]) << "cycle " << c << " column " << k;
+  }
+  if (has_test) {
+    auto gf = fields(golden.back()), of = fields(ours.back());
+    ASSERT_EQ(gf[0], "test");
+    ASSERT_EQ(of.size(), 7u);
+    for (int k = 1; k < 4; ++k) EXPECT_EQ(g(of[k + 3]), gf[k]) << "test column " << k;
+  }
+  // Saved nets, the initialised net, result files (all but the timestamp line).
+  std::istringstream saved(kv["saved_at"]);
+  for (std::string n; saved >> n;)
+    EXPECT_EQ(without_timestamps(read_file(out + "/trained_" + n + ".net")),
+              without_timestamps(read_file(dir + "/trained_" + n + ".net")))
+        << "trained_" << n;
+  EXPECT_EQ(without_timestamps(read_file(out + "/final.net")),
+            without_timestamps(read_file(dir + "/trained_" + kv["cycles"] + ".net")));
+  if (kv.count("init_func"))
+    EXPECT_EQ(without_timestamps(read_file(out + "/init.net")), without_timestamps(read_file(dir + "/init.net")));
+  EXPECT_EQ(without_timestamps(read_file(out + "/train.res")), without_timestamps(read_file(dir + "/train.res")));
+  if (has_test)
+    EXPECT_EQ(without_timestamps(read_file(out + "/test.res")), without_timestamps(read_file(dir + "/test.res")));
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, GoldenTrain,
+                         ::testing::Values("eight-rprop", "eight-rprop-wd", "eight-bp", "eight-momentum",
+                                           "eight-quickprop", "eight-init", "paper-rprop", "paper-init"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+// testNet() on the start net is the first cycle's error of the batch
+// functions (weights change only after the cycle; Elman contexts read no
+// outputs, so teacher forcing does not matter).
+class GoldenTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GoldenTest, StartNetGivesFirstCycleErrors) {
+  REQUIRE_SHARED();
+  const std::string dir = shared_path("golden/train/" + GetParam());
+  auto result = run(tool_path("elman-test") + " --net " + dir + "/start.net --patterns " + dir + "/train.pat");
+  ASSERT_EQ(result.exit_code, 0) << result.err;
+  auto row = fields(lines(read_file(dir + "/errors.tsv"))[1]);
+  EXPECT_EQ(result.out, row[1] + " " + row[2] + " " + row[3] + "\n");
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, GoldenTest,
+                         ::testing::Values("eight-rprop", "eight-rprop-wd", "eight-quickprop", "paper-rprop"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
+
+TEST(GoldenBignet, ElmanNetMatchesSnnsPanels) {
+  REQUIRE_SHARED();
+  struct Case {
+    const char* name;
+    const char* args;
+  } cases[] = {
+      {"elman_2_3_1", "--inputs 2 --hidden 3 --outputs 1"},
+      {"elman_16_10_12", "--inputs 16 --hidden 10 --outputs 12"},
+      {"elman_2_4_3_2_outctx", "--inputs 2 --hidden 4,3 --outputs 2 --columns 1,2,1,2 --output-context"},
+      {"elman_3_5_2_outctx", "--inputs 3 --hidden 5 --outputs 2 --columns 1,2,1 --output-context"},
+      {"jordan_2_8_2", "--inputs 2 --hidden 8 --outputs 2 --columns 1,2,1 --jordan"},
+  };
+  for (const Case& c : cases) {
+    auto result = run(tool_path("elman-net") + " " + c.args + " --name " + c.name);
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    EXPECT_EQ(without_timestamps(result.out),
+              without_timestamps(read_file(shared_path(std::string("golden/bignet/") + c.name + ".net"))))
+        << c.name;
+  }
+}
+
+}  // namespace
