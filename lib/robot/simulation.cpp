@@ -79,6 +79,9 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
   if (!(c.friction >= 0)) throw std::invalid_argument("friction must not be negative");
   if (!(c.stiffness > 0) || !(c.damping >= 0)) throw std::invalid_argument("contact stiffness must be positive");
   if (!(options.payload >= 0)) throw std::invalid_argument("payload must not be negative");
+  if (!std::isfinite(options.push.impulse) ||
+      std::abs(options.push.impulse) / (model.body_mass + options.payload) > options.max_speed / 2)
+    throw std::invalid_argument("push impulse too large (it alone would make the state diverge)");
   if (!(options.motor_scale >= 0)) throw std::invalid_argument("motor scale must not be negative");
   if (!(options.rough.max_height >= 0)) throw std::invalid_argument("rough floor height must not be negative");
   for (double a : start_pose)
@@ -88,6 +91,9 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
   soft_cfm_ = 1.0 / (h * c.stiffness + c.damping);
 
   Ode& o = *ode_;
+  // ODE's one global random generator would otherwise carry over from
+  // earlier runs in the process.
+  dRandSetSeed(0);
   o.world = dWorldCreate();
   dWorldSetGravity(o.world, 0, -model.gravity, 0);
   dWorldSetERP(o.world, c.world_erp);
@@ -253,25 +259,34 @@ void Simulation::step() {
   bumpers_ = {};
   body_contact_ = false;
   contact_points_ = 0;
+  char where[96];
+  std::snprintf(where, sizeof where, " at t = %.3f s (physics step %ld)", t + h, steps_ + 1);
   dSpaceCollide2(reinterpret_cast<dGeomID>(o.robot_space), reinterpret_cast<dGeomID>(o.floor_space), this,
                  &Simulation::near_callback);
   dWorldStep(o.world, h);
   dJointGroupEmpty(o.contacts);
   ++steps_;
-  auto finite = [](dBodyID b) {
+  // ODE aborts the process on a non-finite quaternion inside dWorldStep, so
+  // a blow-up must be stopped while the state is still finite: a speed far
+  // beyond anything a walk produces counts as diverged.
+  double fastest = 0, spin = 0;
+  bool finite = true;
+  auto check = [&](dBodyID b) {
     const dReal* p = dBodyGetPosition(b);
     const dReal* v = dBodyGetLinearVel(b);
-    return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) && std::isfinite(v[0]) &&
-           std::isfinite(v[1]) && std::isfinite(v[2]);
+    const dReal* w = dBodyGetAngularVel(b);
+    for (int i = 0; i < 3; ++i) finite = finite && std::isfinite(p[i]) && std::isfinite(v[i]) && std::isfinite(w[i]);
+    fastest = std::max(fastest, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+    spin = std::max(spin, std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
   };
-  bool ok = finite(o.body);
+  check(o.body);
   for (const auto& leg : o.links)
-    for (dBodyID b : leg) ok = ok && finite(b);
-  if (!ok) {
-    char text[160];
-    std::snprintf(text, sizeof text, "simulation state is not finite at t = %.3f s (physics step %ld)", time(),
-                  steps_);
-    throw SimulationError(text);
+    for (dBodyID b : leg) check(b);
+  if (!finite) throw SimulationError("simulation state is not finite" + std::string(where));
+  if (fastest > options_.max_speed || spin > options_.max_angular_speed) {
+    char text[128];
+    std::snprintf(text, sizeof text, "simulation diverged (speed %.3g m/s, spin %.3g rad/s)", fastest, spin);
+    throw SimulationError(text + std::string(where));
   }
 }
 

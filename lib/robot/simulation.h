@@ -48,6 +48,10 @@ struct SimulationOptions {
   double motor_scale = 1;    // multiplies every motor's maximum force
   LateralPush push;
   RoughFloor rough;
+  // A body faster than this has blown up: step() stops with SimulationError
+  // while the state is still finite (ODE itself would abort on NaN).
+  double max_speed = 100;           // m/s
+  double max_angular_speed = 1000;  // rad/s
 };
 
 struct Pose {
@@ -78,7 +82,8 @@ class Simulation {
   // maximum force (N·m, before motor_scale).
   void set_motor(int joint, double velocity, double max_force);
   // One physics step: push (if due), collision, dWorldStep. Throws
-  // SimulationError when the state is not finite afterwards.
+  // SimulationError, naming the time and step, when the state is not finite
+  // or has diverged afterwards.
   void step();
 
   double time() const;
