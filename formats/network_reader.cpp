@@ -1073,6 +1073,8 @@ void Reader::read_connections() {
     for (;;) {
       int source = 0;
       float weight = 0, a = 0, b = 0;
+      scan_literals(" ");
+      size_t link_start = pos_;
       bool ok = scan_int(source) == 1 && scan_char(':') && scan_float(weight) == 1;
       if (ok) {
         // " (%f,%f) ": optional TACOMA extras.
@@ -1089,11 +1091,13 @@ void Reader::read_connections() {
       clear();
       if (source < 1 || static_cast<size_t>(source) > units_.size()) {
         set(Code::UnitNo, "source " + std::to_string(source) + " (the net has " + std::to_string(units_.size()) + " units)");
+        error_pos_ = link_start;
         return;
       }
       auto& sources = site ? site->sources : unit->direct_sources;
       if (!sources.insert(source).second) {
         set(Code::DupLink, std::to_string(source) + " -> " + std::to_string(target));
+        error_pos_ = link_start;
         return;
       }
       (site ? site->links : unit->direct).push_back(Link{source, weight, a, b});
