@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <climits>
-#include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <iterator>
 #include <set>
 #include <stdexcept>
 

@@ -209,6 +209,20 @@ TEST(PatternFile, AcceptsVersionsUpTo4_2) {
   expect_error(no_v, 1, "syntax error");
 }
 
+TEST(PatternFile, LetsAVersionSuffixSwallowTheRestOfTheLine) {
+  expect_error("SNNS pattern definition file V3.2-foo generated at x\nNo. of patterns : 1\n", 2,
+               "syntax error");
+  EXPECT_NO_THROW(read("SNNS pattern definition file V3.2-foo\ngenerated at x\n"
+                       "No. of patterns : 1\nNo. of input units : 1\n1\n"));
+}
+
+TEST(PatternFile, SeparatesTokensByBlanksTabsAndLineBreaks) {
+  EXPECT_EQ(read(file("1\t2\n")).patterns[0].input, (std::vector<float>{1, 2}));
+  EXPECT_EQ(read(file("1\n\n\n2")).patterns[0].input, (std::vector<float>{1, 2}));
+  // An empty dimension list is allowed before a fixed-size part.
+  EXPECT_EQ(read(file("[ ] 1 2\n")).patterns[0].input, (std::vector<float>{1, 2}));
+}
+
 TEST(PatternFile, TruncatesHeaderNumbers) {
   snns::PatternSet set = read(
       "SNNS pattern definition file V3.2\ngenerated at x\nNo. of patterns : 2.9\n"
