@@ -2,7 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <thread>
+#include <cmath>
 
 namespace elman {
 namespace {
@@ -110,22 +110,10 @@ Array derivatives(const ElmanNetwork& net, const Group& g, const Array& act, boo
   return d;
 }
 
-// a · bᵀ over the pattern columns, split over two threads when it pays.
-Matrix outer_sum(const Matrix& a, const Matrix& b) {
-  const Eigen::Index n = a.cols();
-  if (n < 512) return a * b.transpose();
-  const Eigen::Index half = n / 2;
-  Matrix first;
-  std::thread worker([&] { first = a.leftCols(half) * b.leftCols(half).transpose(); });
-  Matrix second = a.rightCols(n - half) * b.rightCols(n - half).transpose();
-  worker.join();
-  return first + second;
-}
-
 }  // namespace
 
-float fast_gradient(const ElmanNetwork& net, NetState& state, const PatternData& patterns, bool quickprop,
-                    float dmax, float teacher, std::vector<float>& g) {
+float FastGradient::run(const ElmanNetwork& net, NetState& state, const PatternData& patterns, bool quickprop,
+                         float dmax, float teacher, std::vector<float>& g) {
   const int n = patterns.count;
   const int units = net.unit_count;
   // Hidden levels: a unit comes one level after its latest hidden source.
@@ -155,13 +143,27 @@ float fast_gradient(const ElmanNetwork& net, NetState& state, const PatternData&
 
   Eigen::Map<const Matrix> x(patterns.input.data(), patterns.inputs, n);
   Eigen::Map<const Matrix> t(patterns.target.data(), patterns.outputs, n);
-  std::vector<Matrix> pre(groups.size());
-  for (size_t i = 0; i < sweep_groups; ++i) pre[i] = groups[i].w_static * x(groups[i].static_inputs, Eigen::all);
-
-  Matrix out(units, n), act(units, n);
+  pre_.resize(groups.size());
+  for (size_t i = 0; i < sweep_groups; ++i) {
+    src_ = x(groups[i].static_inputs, Eigen::all);
+    pre_[i].noalias() = groups[i].w_static * src_;
+  }
+  std::vector<Matrix>& pre = pre_;
+  Matrix& out = out_;
+  Matrix& act = act_;
+  out.resize(units, n);
+  act.resize(units, n);
   reset_contexts(net, state);
   std::vector<float> saved(net.outputs.size());
-  Vector gathered;
+  // Row-major copies of the context/hidden weights for the per-pattern loop.
+  std::vector<std::vector<float>> dyn_w(sweep_groups);
+  std::vector<std::vector<int>> dyn_src(sweep_groups);
+  for (size_t i = 0; i < sweep_groups; ++i) {
+    const Group& gr = groups[i];
+    for (Eigen::Index r = 0; r < gr.w_dynamic.rows(); ++r)
+      for (Eigen::Index c = 0; c < gr.w_dynamic.cols(); ++c) dyn_w[i].push_back(gr.w_dynamic(r, c));
+    for (int c : gr.dynamic_cols) dyn_src[i].push_back(gr.cols[c]);
+  }
   for (int p = 0; p < n; ++p) {
     for (size_t k = 0; k < net.inputs.size(); ++k) {
       const int u = net.inputs[k];
@@ -170,14 +172,34 @@ float fast_gradient(const ElmanNetwork& net, NetState& state, const PatternData&
     }
     for (size_t i = 0; i < sweep_groups; ++i) {
       const Group& gr = groups[i];
-      gathered.resize(static_cast<Eigen::Index>(gr.dynamic_cols.size()));
-      for (size_t c = 0; c < gr.dynamic_cols.size(); ++c) gathered[c] = state.out[gr.cols[gr.dynamic_cols[c]]];
-      Array s = pre[i].col(p) + gr.w_dynamic * gathered;
-      Array a = activate(net, gr, s);
-      Array o = outputs_of(net, gr, a);
-      for (size_t r = 0; r < gr.rows.size(); ++r) {
-        state.act[gr.rows[r]] = a(r, 0);
-        state.out[gr.rows[r]] = o(r, 0);
+      const float* w = dyn_w[i].data();
+      const int* src = dyn_src[i].data();
+      const size_t nd = dyn_src[i].size();
+      const float* pre_p = pre[i].data() + static_cast<size_t>(p) * gr.rows.size();
+      float sums[64];
+      const size_t nr = gr.rows.size();
+      float* sum = nr <= 64 ? sums : nullptr;
+      std::vector<float> big;
+      if (!sum) {
+        big.resize(nr);
+        sum = big.data();
+      }
+      for (size_t r = 0; r < nr; ++r) {
+        float v = pre_p[r] + gr.bias[r];
+        for (size_t j = 0; j < nd; ++j) v += w[r * nd + j] * state.out[src[j]];
+        sum[r] = v;
+      }
+      Eigen::Map<Eigen::ArrayXf> sv(sum, static_cast<Eigen::Index>(nr));
+      if (gr.uniform && gr.func == ActFunc::TanH) sv = sv.tanh();
+      else if (gr.uniform && gr.func == ActFunc::Logistic) sv = (1.0f + (-sv).exp()).inverse();
+      for (size_t r = 0; r < nr; ++r) {
+        const int u = gr.rows[r];
+        // The bias is already in the sum; Identity ignores it.
+        const float a = gr.uniform && (gr.func == ActFunc::TanH || gr.func == ActFunc::Logistic)
+                            ? sum[r]
+                            : activation(net.act_func[u], sum[r] - gr.bias[r], gr.bias[r]);
+        state.act[u] = a;
+        state.out[u] = output(net.out_func[u], a);
       }
     }
     out.col(p) = Eigen::Map<const Vector>(state.out.data(), units);
@@ -190,8 +212,9 @@ float fast_gradient(const ElmanNetwork& net, NetState& state, const PatternData&
   }
   if (!outputs_in_sweep) {
     const Group& gr = groups.back();
-    Array s = gr.w * out(gr.cols, Eigen::all);
-    Array a = activate(net, gr, s);
+    src_ = out(gr.cols, Eigen::all);
+    sum_.noalias() = gr.w * src_;
+    Array a = activate(net, gr, sum_.array());
     Array o = outputs_of(net, gr, a);
     out(gr.rows, Eigen::all) = o.matrix();
     act(gr.rows, Eigen::all) = a.matrix();
@@ -202,35 +225,38 @@ float fast_gradient(const ElmanNetwork& net, NetState& state, const PatternData&
   }
 
   // Backward, batched: outputs, then hidden levels from the top.
-  Matrix accm = Matrix::Zero(units, n);
+  Matrix& accm = acc_;
+  accm.setZero(units, n);
   float error = 0.0f;
   for (size_t i = groups.size(); i-- > 0;) {
     const Group& gr = groups[i];
     const bool is_output = i + 1 == groups.size();
-    Array a = act(gr.rows, Eigen::all).array();
-    Array delta;
+    rows_ = act(gr.rows, Eigen::all);
+    Matrix& dm = delta_;
     if (is_output) {
-      Array d = t.array() - out(gr.rows, Eigen::all).array();
-      if (dmax >= 0.0f) d = (d.abs() <= dmax).select(0.0f, d);
-      error += d.square().sum();
-      delta = d * derivatives(net, gr, a, quickprop);
+      diff_ = t - out(gr.rows, Eigen::all);
+      if (dmax >= 0.0f) diff_ = (diff_.array().abs() <= dmax).select(0.0f, diff_.array()).matrix();
+      error += diff_.squaredNorm();
+      dm = (diff_.array() * derivatives(net, gr, rows_.array(), quickprop)).matrix();
     } else {
-      delta = derivatives(net, gr, a, quickprop) * accm(gr.rows, Eigen::all).array();
+      diff_ = accm(gr.rows, Eigen::all);
+      dm = (derivatives(net, gr, rows_.array(), quickprop) * diff_.array()).matrix();
     }
-    Matrix dm = delta.matrix();
     Vector gb = -dm.rowwise().sum();
-    Matrix gw = -outer_sum(dm, out(gr.cols, Eigen::all));
+    src_ = out(gr.cols, Eigen::all);
+    gw_.noalias() = dm * src_.transpose();
     if (!gr.hidden_cols.empty()) {
       std::vector<int> hidden_units;
       for (int c : gr.hidden_cols) hidden_units.push_back(gr.cols[c]);
-      accm(hidden_units, Eigen::all) += gr.w_hidden.transpose() * dm;
+      sum_.noalias() = gr.w_hidden.transpose() * dm;
+      accm(hidden_units, Eigen::all) += sum_;
     }
     const int nr = static_cast<int>(gr.rows.size());
     for (int r = 0; r < nr; ++r) g[gr.rows[r]] += gb[r];
     for (size_t c = 0; c < gr.cols.size(); ++c)
       for (int r = 0; r < nr; ++r) {
         const int l = gr.link[c * nr + r];
-        if (l >= 0) g[static_cast<size_t>(units + l)] += gw(r, static_cast<Eigen::Index>(c));
+        if (l >= 0) g[static_cast<size_t>(units + l)] -= gw_(r, static_cast<Eigen::Index>(c));
       }
   }
   return error;

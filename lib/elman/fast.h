@@ -6,6 +6,7 @@
 // everything that depends on the pattern alone, the outputs of Elman nets,
 // and the whole backward pass (which does not propagate through time,
 // ELMAN.md §5.4) are matrix products. Not bit-identical to SNNS.
+#include <Eigen/Dense>
 #include <vector>
 
 #include "lib/elman/network.h"
@@ -13,9 +14,18 @@
 
 namespace elman {
 
-// Adds the cycle's slopes to g (bias u -> u, link l -> unit_count + l),
-// leaves `state` as the exact sweep would, returns the SSE.
-float fast_gradient(const ElmanNetwork& net, NetState& state, const PatternData& patterns, bool quickprop,
-                    float dmax, float teacher, std::vector<float>& g);
+class FastGradient {
+ public:
+  // Adds the cycle's slopes to g (bias u -> u, link l -> unit_count + l),
+  // leaves `state` as the sweep left it, returns the SSE.
+  float run(const ElmanNetwork& net, NetState& state, const PatternData& patterns, bool quickprop, float dmax,
+            float teacher, std::vector<float>& g);
+
+ private:
+  using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic>;
+  // Kept between cycles so that the large buffers are not allocated again.
+  std::vector<Matrix> pre_;
+  Matrix out_, act_, acc_, src_, sum_, rows_, diff_, delta_, gw_;
+};
 
 }  // namespace elman

@@ -186,7 +186,10 @@ float Trainer::train_cycle(ElmanNetwork& net, NetState& state, const PatternData
 // Sections 5.3/5.4: per pattern forward, slopes into g_, context update.
 float Trainer::gradient(const ElmanNetwork& net, NetState& state, const PatternData& patterns, bool quickprop,
                         float dmax, float teacher) {
-  if (fast_) return fast_gradient(net, state, patterns, quickprop, dmax, teacher, g_);
+  if (fast_) {
+    if (!fast_engine_) fast_engine_ = std::make_shared<FastGradient>();
+    return fast_engine_->run(net, state, patterns, quickprop, dmax, teacher, g_);
+  }
   reset_contexts(net, state);
   float* g = g_.data();
   float* gl = g_.data() + net.unit_count;

@@ -1,6 +1,7 @@
 #pragma once
 // SNNS's JE_ learning and test functions (shared/snns/ELMAN.md §3-§7, §11):
 // JE_Rprop, JE_BP, JE_BP_Momentum, JE_Quickprop, one call = one cycle.
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -9,6 +10,8 @@
 #include "lib/elman/network.h"
 
 namespace elman {
+
+class FastGradient;
 
 // Fixed-size patterns as flat float arrays, in file order.
 struct PatternData {
@@ -136,6 +139,7 @@ class Trainer {
   // Per parameter (bias u -> u, link l -> unit_count + l).
   std::vector<float> g_, s_, delta_, prev_;
   std::vector<float> acc_, saved_;
+  std::shared_ptr<FastGradient> fast_engine_;
 };
 
 // Sections 3 and 4, exposed for the engines and the tests.
