@@ -166,6 +166,7 @@ void run(const cli::po::variables_map& vm) {
   g.length = vm["length"].as<double>() / 100;
   g.height = vm["height"].as<double>() / 100;
   teacher_options.ik.method = ik_method(vm["ik"].as<std::string>());
+  teacher_options.tabulate = vm.count("ik-table") > 0;
   Teacher teacher(model, teacher_options);
 
   RunOptions run_options;
@@ -237,6 +238,7 @@ int main(int argc, char** argv) {
     ("length", po::value<double>()->default_value(gait.length * 100), "step length l (cm)")
     ("height", po::value<double>()->default_value(gait.height * 100), "swing height h (cm)")
     ("ik", po::value<std::string>()->default_value("powell"), "powell or analytic")
+    ("ik-table", "solve the IK once per gait phase and reuse it (the teacher is periodic)")
     ("physics-step", po::value<double>()->default_value(sim.physics_step), "dWorldStep size (s)")
     ("contacts", po::value<int>()->default_value(model.contact.max_points), "contact points per geom pair")
     ("friction", po::value<double>()->default_value(model.contact.friction), "Coulomb friction mu")

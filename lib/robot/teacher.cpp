@@ -1,5 +1,6 @@
 #include "lib/robot/teacher.h"
 
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,6 +22,11 @@ Teacher::Teacher(const RobotModel& model, const TeacherOptions& options)
 }
 
 Angles Teacher::targets_at(double t) {
+  long long key = 0;
+  if (options_.tabulate) {
+    key = std::llround(std::fmod(t, options_.gait.period) * 1e6);
+    if (const auto hit = table_.find(key); hit != table_.end()) return hit->second;
+  }
   Angles a{};
   for (int leg = 0; leg < kLegs; ++leg) {
     const PawPoint target = gait_.paw_target(leg, t);
@@ -36,6 +42,7 @@ Angles Teacher::targets_at(double t) {
     }
     for (int j = 0; j < kJointsPerLeg; ++j) a[joint_index(leg, j)] = r.angles[j];
   }
+  if (options_.tabulate) table_.emplace(key, a);
   return a;
 }
 

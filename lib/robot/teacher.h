@@ -1,6 +1,8 @@
 #pragma once
 // The teacher: each control step, the paper's ellipse targets at the gait
 // time, turned into joint angles by the leg IK.
+#include <unordered_map>
+
 #include "lib/robot/controller.h"
 #include "lib/robot/gait.h"
 #include "lib/robot/ik.h"
@@ -12,10 +14,13 @@ struct TeacherOptions {
   IkOptions ik;
   // A Powell solution further than this from its paw target is an error.
   double max_sole_error = 1e-3;  // m
+  // The teacher is periodic: remember the targets of each gait phase (to the
+  // microsecond) and solve the IK only the first time a phase comes up.
+  bool tabulate = false;
 };
 
 struct IkStatistics {
-  long solves = 0;
+  long solves = 0;        // leg IK solves (table hits excluded)
   long evaluations = 0;
   double max_sole_error = 0;  // m
 };
@@ -42,6 +47,7 @@ class Teacher : public Controller {
   Ik ik_;
   Angles start_pose_{};
   IkStatistics statistics_;
+  std::unordered_map<long long, Angles> table_;  // key: gait phase in µs
 };
 
 }  // namespace robot

@@ -128,3 +128,37 @@ TEST(Ik, MethodNames) {
 }
 
 }  // namespace
+
+namespace {
+
+using namespace robot;
+
+TEST(Teacher, TableRepeatsThePhaseAndAgreesWithSolvingEveryStep) {
+  const RobotModel m;
+  TeacherOptions o;
+  Teacher solving(m, o);
+  o.tabulate = true;
+  Teacher table(m, o);
+  for (int c = 0; c < 200; ++c) {
+    const double t = 0.05 * c;
+    const Angles a = solving.targets_at(t), b = table.targets_at(t);
+    for (int i = 0; i < kJoints; ++i) EXPECT_NEAR(deg(a[i]), deg(b[i]), 0.05) << "t = " << t << " joint " << i;
+  }
+  // 80 control steps per cycle (the start pose is phase 0): after the first
+  // cycle no more solves.
+  EXPECT_EQ(table.statistics().solves, 4 * 80);
+  EXPECT_EQ(table.targets_at(0.05 * 7), table.targets_at(0.05 * 87));
+  EXPECT_EQ(solving.statistics().solves, 4 * 201);
+}
+
+TEST(Teacher, StartPoseIsTheTargetAtTimeZero) {
+  const RobotModel m;
+  TeacherOptions o;
+  o.ik.method = IkMethod::Analytic;
+  Teacher teacher(m, o);
+  EXPECT_EQ(teacher.start_pose(), teacher.targets_at(0));
+  const LegIkResult fl = analytic_leg_ik(m, FL, {-0.04, -0.30});
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(teacher.start_pose()[j], fl.angles[j], 1e-12);
+}
+
+}  // namespace

@@ -1,0 +1,100 @@
+// Real-time factor of the teacher walk (1 s settle + 300 s gait by default)
+// for the default configuration and faster ones, with the gait change
+// (distance against the default) that each costs. Also the IK alone.
+//   teacher_bench [--seconds S] [--repeat R]
+#include <chrono>
+#include <ctime>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "lib/robot/run_walk.h"
+#include "lib/robot/teacher.h"
+
+namespace {
+
+using namespace robot;
+
+struct Config {
+  const char* name;
+  int contacts;
+  IkMethod ik;
+  double physics_step;
+  bool table;
+};
+
+// CPU time of this thread: less disturbed than wall time when other jobs
+// share the machine.
+double cpu_now() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+WalkSummary walk(const Config& c, long steps, double& cpu) {
+  RobotModel model;
+  model.contact.max_points = c.contacts;
+  TeacherOptions t;
+  t.ik.method = c.ik;
+  t.tabulate = c.table;
+  Teacher teacher(model, t);
+  RunOptions o;
+  o.control_steps = steps;
+  o.start_pose = teacher.start_pose();
+  o.simulation.physics_step = c.physics_step;
+  const double start = cpu_now();
+  WalkSummary s = run_walk(model, o, teacher);
+  cpu = cpu_now() - start;
+  return s;
+}
+
+double ik_seconds(IkMethod method, long steps) {
+  RobotModel model;
+  TeacherOptions t;
+  t.ik.method = method;
+  Teacher teacher(model, t);
+  const double start = cpu_now();
+  double sink = 0;
+  for (long c = 0; c < steps; ++c) sink += teacher.targets_at(0.05 * c)[0];
+  const double s = cpu_now() - start;
+  return sink == 12345.0 ? 0 : s;  // keeps the loop from being optimised away
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double seconds = 300;
+  int repeat = 1;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--seconds")) seconds = std::atof(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--repeat")) repeat = std::atoi(argv[i + 1]);
+  }
+  const long steps = static_cast<long>(seconds / 0.05 + 0.5);
+  const std::vector<Config> configs = {
+      {"default (4 contacts, Powell, 5 ms)", 4, IkMethod::Powell, 0.005, false},
+      {"4 contacts, analytic IK", 4, IkMethod::Analytic, 0.005, false},
+      {"2 contacts, Powell", 2, IkMethod::Powell, 0.005, false},
+      {"1 contact, Powell", 1, IkMethod::Powell, 0.005, false},
+      {"1 contact, Powell table", 1, IkMethod::Powell, 0.005, true},
+      {"1 contact, analytic IK", 1, IkMethod::Analytic, 0.005, false},
+      {"4 contacts, Powell table, 10 ms", 4, IkMethod::Powell, 0.010, true},
+      {"1 contact, Powell table, 10 ms", 1, IkMethod::Powell, 0.010, true},
+  };
+  std::printf("config\tdistance_m\tdistance_vs_default_pct\tlateral_drift_m\tmax_roll_deg\tfell\twall_s\trtf_wall\tcpu_s\trtf_cpu\n");
+  double reference = 0;
+  for (const Config& c : configs)
+    for (int r = 0; r < repeat; ++r) {
+      double cpu = 0;
+      const WalkSummary s = walk(c, steps, cpu);
+      if (&c == &configs[0] && r == 0) reference = s.distance;
+      std::printf("%s\t%.3f\t%+.2f\t%.4f\t%.2f\t%d\t%.2f\t%.1f\t%.2f\t%.1f\n", c.name, s.distance,
+                  100 * (s.distance - reference) / reference, s.lateral_drift, s.max_roll, s.fell ? 1 : 0,
+                  s.wall_seconds, s.sim_seconds / s.wall_seconds, cpu, s.sim_seconds / cpu);
+      std::fflush(stdout);
+    }
+  std::printf("IK alone for %ld control steps (4 legs each), CPU: Powell %.3f s, analytic %.4f s\n", steps,
+              ik_seconds(IkMethod::Powell, steps), ik_seconds(IkMethod::Analytic, steps));
+  return 0;
+}
