@@ -40,17 +40,23 @@ TEST(Reference, EightRpropSseAndWeights) {
                                       {10, "1.99071479"}, {20, "0.452389777"}, {100, "0.139811233"}};
   for (int cycle = 1; cycle <= 100; ++cycle) {
     float sse = trainer.train_cycle(net, state, e.patterns);
-    if (expected.count(cycle)) EXPECT_EQ(g9(sse), expected[cycle]) << "cycle " << cycle;
+    if (expected.count(cycle)) {
+      EXPECT_EQ(g9(sse), expected[cycle]) << "cycle " << cycle;
+    }
   }
   // Unit 3 is hid1; its links in memory order are inp1, inp2, con1, ...
   EXPECT_EQ(g9(net.bias[2]), "0.650300562");
   EXPECT_EQ(g9(net.weight[net.link_begin[2]]), "-5.03667927");
   int con1 = net.contexts[0];
   for (int l = net.link_begin[2]; l < net.link_begin[3]; ++l)
-    if (net.link_src[l] == con1) EXPECT_EQ(g9(net.weight[l]), "-0.313994765");
+    if (net.link_src[l] == con1) {
+      EXPECT_EQ(g9(net.weight[l]), "-0.313994765");
+    }
   int out1 = net.outputs[0];
   for (int l = net.link_begin[out1]; l < net.link_begin[out1 + 1]; ++l)
-    if (net.link_src[l] == 2) EXPECT_EQ(g9(net.weight[l]), "-5.1610136");
+    if (net.link_src[l] == 2) {
+      EXPECT_EQ(g9(net.weight[l]), "-5.1610136");
+    }
 }
 
 TEST(Reference, EightRpropWeightDecay) {
@@ -61,7 +67,9 @@ TEST(Reference, EightRpropWeightDecay) {
   float sse = 0;
   for (int cycle = 1; cycle <= 20; ++cycle) {
     sse = trainer.train_cycle(e.loaded.net, state, e.patterns);
-    if (cycle == 10) EXPECT_EQ(g9(sse), "2.13015771");
+    if (cycle == 10) {
+      EXPECT_EQ(g9(sse), "2.13015771");
+    }
   }
   EXPECT_EQ(g9(sse), "0.331509024");
 }
