@@ -155,6 +155,10 @@ void run(const cli::po::variables_map& vm) {
   model.contact.friction = vm["friction"].as<double>();
   model.contact.stiffness = vm["kp"].as<double>();
   model.contact.damping = vm["kd"].as<double>();
+  model.body_mass = vm["body-mass"].as<double>();
+  model.hip_z = vm["hip-z"].as<double>() / 100;
+  if (!(model.body_mass > 0)) throw cli::UsageError("--body-mass must be positive");
+  if (!(model.hip_z > 0 && model.hip_z < 1)) throw cli::UsageError("--hip-z must be in (0, 100) cm");
 
   TeacherOptions teacher_options;
   GaitOptions& g = teacher_options.gait;
@@ -176,6 +180,8 @@ void run(const cli::po::variables_map& vm) {
   run_options.start_pose = teacher.start_pose();
   SimulationOptions& s = run_options.simulation;
   s.physics_step = vm["physics-step"].as<double>();
+  s.solver = solver_by_name(vm["solver"].as<std::string>());
+  s.quick_step_iterations = vm["quick-iterations"].as<int>();
   s.payload = vm["payload"].as<double>();
   s.motor_scale = vm["motor-scale"].as<double>();
   s.push.time = vm["push-time"].as<double>();
@@ -240,6 +246,10 @@ int main(int argc, char** argv) {
     ("ik", po::value<std::string>()->default_value("powell"), "powell or analytic")
     ("ik-table", "solve the IK once per gait phase and reuse it (the teacher is periodic)")
     ("physics-step", po::value<double>()->default_value(sim.physics_step), "dWorldStep size (s)")
+    ("solver", po::value<std::string>()->default_value("step"), "step (dWorldStep) or quick (dWorldQuickStep)")
+    ("quick-iterations", po::value<int>()->default_value(sim.quick_step_iterations), "dWorldQuickStep iterations")
+    ("body-mass", po::value<double>()->default_value(model.body_mass), "body box mass (kg)")
+    ("hip-z", po::value<double>()->default_value(model.hip_z * 100), "lateral hip offset from the centre line (cm)")
     ("contacts", po::value<int>()->default_value(model.contact.max_points), "contact points per geom pair")
     ("friction", po::value<double>()->default_value(model.contact.friction), "Coulomb friction mu")
     ("kp", po::value<double>()->default_value(model.contact.stiffness), "contact stiffness per point (N/m)")

@@ -78,6 +78,7 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
     throw std::invalid_argument("contact points per pair must be in 1.." + std::to_string(kMaxContactPoints));
   if (!(c.friction >= 0)) throw std::invalid_argument("friction must not be negative");
   if (!(c.stiffness > 0) || !(c.damping >= 0)) throw std::invalid_argument("contact stiffness must be positive");
+  if (options.quick_step_iterations < 1) throw std::invalid_argument("quickStep iterations must be at least 1");
   if (!(options.payload >= 0)) throw std::invalid_argument("payload must not be negative");
   if (!std::isfinite(options.push.impulse) ||
       std::abs(options.push.impulse) / (model.body_mass + options.payload) > options.max_speed / 2)
@@ -101,6 +102,7 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
   dWorldSetContactSurfaceLayer(o.world, c.surface_layer);
   dWorldSetContactMaxCorrectingVel(o.world, c.max_correcting_velocity);
   dWorldSetAutoDisableFlag(o.world, 0);
+  dWorldSetQuickStepNumIterations(o.world, options.quick_step_iterations);
   o.robot_space = dSimpleSpaceCreate(nullptr);
   o.floor_space = dHashSpaceCreate(nullptr);
   o.contacts = dJointGroupCreate(0);
@@ -146,6 +148,12 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
 }
 
 Simulation::~Simulation() = default;
+
+Solver solver_by_name(const std::string& name) {
+  if (name == "step") return Solver::Step;
+  if (name == "quick") return Solver::QuickStep;
+  throw std::invalid_argument("unknown solver \"" + name + "\" (known: step, quick)");
+}
 
 void Simulation::build_floor() {
   Ode& o = *ode_;
@@ -263,7 +271,10 @@ void Simulation::step() {
   std::snprintf(where, sizeof where, " at t = %.3f s (physics step %ld)", t + h, steps_ + 1);
   dSpaceCollide2(reinterpret_cast<dGeomID>(o.robot_space), reinterpret_cast<dGeomID>(o.floor_space), this,
                  &Simulation::near_callback);
-  dWorldStep(o.world, h);
+  if (options_.solver == Solver::Step)
+    dWorldStep(o.world, h);
+  else
+    dWorldQuickStep(o.world, h);
   dJointGroupEmpty(o.contacts);
   ++steps_;
   // ODE aborts the process on a non-finite quaternion inside dWorldStep, so

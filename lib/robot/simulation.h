@@ -39,8 +39,16 @@ struct LateralPush {
   double impulse = 0;   // N·s along +z (left); negative = toward -z
 };
 
+// dWorldStep (direct LCP, the default) or dWorldQuickStep (iterative: cheaper
+// per step, but it drifts, yaws and falls at 5 ms; KNOWN-GOOD §9).
+enum class Solver { Step, QuickStep };
+// "step" or "quick"; throws std::invalid_argument otherwise.
+Solver solver_by_name(const std::string& name);
+
 struct SimulationOptions {
-  double physics_step = 0.005;   // s, one dWorldStep
+  double physics_step = 0.005;   // s, one solver step
+  Solver solver = Solver::Step;
+  int quick_step_iterations = 20;
   double start_time = 0;         // s, the clock at construction
   double start_clearance = 0.002;  // m, lowest paw point above the floor at start
   // Disturbances.

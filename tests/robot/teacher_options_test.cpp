@@ -42,6 +42,8 @@ TEST(OdeTeacherOptions, BadOptionsExitOneWithOneLine) {
   expect_rejected("--input-noise -1", "noise");
   expect_rejected("--physics-step 0.003", "whole number");
   expect_rejected("--contacts 0", "contact points");
+  expect_rejected("--solver euler", "unknown solver");
+  expect_rejected("--body-mass 0", "--body-mass");
   expect_rejected("--no-such-option", "no-such-option");
 }
 
