@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "lib/elman/exact_batch.h"
 #include "lib/elman/fast.h"
 
 namespace elman {
@@ -189,6 +190,10 @@ float Trainer::gradient(const ElmanNetwork& net, NetState& state, const PatternD
   if (fast_) {
     if (!fast_engine_) fast_engine_ = std::make_shared<FastGradient>();
     return fast_engine_->run(net, state, patterns, quickprop, dmax, teacher, g_);
+  }
+  if (ExactBatchGradient::applies(net)) {
+    if (!exact_engine_) exact_engine_ = std::make_shared<ExactBatchGradient>();
+    return exact_engine_->run(net, state, patterns, quickprop, dmax, g_);
   }
   reset_contexts(net, state);
   float* g = g_.data();

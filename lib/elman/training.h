@@ -12,6 +12,7 @@
 namespace elman {
 
 class FastGradient;
+class ExactBatchGradient;
 
 // Fixed-size patterns as flat float arrays, in file order.
 struct PatternData {
@@ -140,6 +141,7 @@ class Trainer {
   std::vector<float> g_, s_, delta_, prev_;
   std::vector<float> acc_, saved_;
   std::shared_ptr<FastGradient> fast_engine_;
+  std::shared_ptr<ExactBatchGradient> exact_engine_;
 };
 
 // Sections 3 and 4, exposed for the engines and the tests.

@@ -1,0 +1,256 @@
+#include "lib/elman/exact_batch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+namespace elman {
+namespace {
+
+constexpr int kChunk = 256;  // patterns the second thread takes at a time
+
+bool same_sources(const ElmanNetwork& net, int a, int b) {
+  const int na = net.link_begin[a + 1] - net.link_begin[a];
+  if (na != net.link_begin[b + 1] - net.link_begin[b]) return false;
+  for (int j = 0; j < na; ++j)
+    if (net.link_src[net.link_begin[a] + j] != net.link_src[net.link_begin[b] + j]) return false;
+  return true;
+}
+
+// Consecutive units of `order` with identical source lists form one block.
+// (Units with one source list cannot feed each other: that would be a loop.)
+template <typename Block>
+std::vector<Block> blocks_of(const ElmanNetwork& net, const std::vector<int>& order) {
+  std::vector<Block> blocks;
+  for (int u : order) {
+    if (blocks.empty() || !same_sources(net, blocks.back().units[0], u)) {
+      Block b;
+      for (int l = net.link_begin[u]; l < net.link_begin[u + 1]; ++l) b.sources.push_back(net.link_src[l]);
+      blocks.push_back(b);
+    }
+    blocks.back().units.push_back(u);
+  }
+  for (Block& b : blocks) {
+    const size_t r_count = b.units.size(), j_count = b.sources.size();
+    b.w.resize(r_count * j_count);
+    for (size_t r = 0; r < r_count; ++r)
+      for (size_t j = 0; j < j_count; ++j) b.w[j * r_count + r] = net.weight[net.link_begin[b.units[r]] + j];
+  }
+  return blocks;
+}
+
+float quickprop_delta_hidden(float deriv, float acc) {
+  return static_cast<float>((static_cast<double>(deriv) + 0.1) * acc);
+}
+
+}  // namespace
+
+bool ExactBatchGradient::applies(const ElmanNetwork& net) {
+  for (int c : net.contexts)
+    for (int l = net.link_begin[c]; l < net.link_begin[c + 1]; ++l)
+      if (net.kind[net.link_src[l]] == Kind::Output) return false;
+  return true;
+}
+
+void ExactBatchGradient::build(const ElmanNetwork& net) {
+  hidden_blocks_ = blocks_of<Block>(net, net.hidden);
+  trained_ = net.hidden;
+  trained_.insert(trained_.end(), net.outputs.begin(), net.outputs.end());
+  slope_blocks_ = blocks_of<Block>(net, trained_);
+  trained_index_.assign(net.unit_count, -1);
+  for (size_t i = 0; i < trained_.size(); ++i) trained_index_[trained_[i]] = static_cast<int>(i);
+  size_t widest = 1, longest = 1;
+  for (const Block& b : hidden_blocks_) widest = std::max(widest, b.units.size());
+  for (const Block& b : slope_blocks_) longest = std::max(longest, b.sources.size());
+  sums_.resize(widest);
+  gathered_.resize(longest);
+}
+
+void ExactBatchGradient::sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin,
+                               int end) {
+  const size_t n = static_cast<size_t>(n_);
+  for (int p = begin; p < end; ++p) {
+    const float* in = patterns.input_of(p);
+    for (size_t k = 0; k < net.inputs.size(); ++k) {
+      const int u = net.inputs[k];
+      state.act[u] = in[k];
+      state.out[u] = output(net.out_func[u], in[k]);
+    }
+    for (const Block& b : hidden_blocks_) {
+      const size_t r_count = b.units.size();
+      float* s = sums_.data();
+      std::fill(s, s + r_count, 0.0f);
+      // Side by side, but each unit's sum still runs over its links in memory order.
+      for (size_t j = 0; j < b.sources.size(); ++j) {
+        const float x = state.out[b.sources[j]];
+        const float* w = b.w.data() + j * r_count;
+        for (size_t r = 0; r < r_count; ++r) s[r] = s[r] + w[r] * x;
+      }
+      for (size_t r = 0; r < r_count; ++r) {
+        const int u = b.units[r];
+        const float a = activation(net.act_func[u], s[r], net.bias[u]);
+        state.act[u] = a;
+        state.out[u] = output(net.out_func[u], a);
+        deriv_[u * n + p] = derivative(net.act_func[u], a);
+      }
+    }
+    for (int u = 0; u < net.unit_count; ++u)
+      if (net.kind[u] != Kind::Output) out_t_[u * n + p] = state.out[u];
+    for (int c : net.contexts) update_unit(net, state, c);
+  }
+}
+
+void ExactBatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns, bool quickprop, float dmax,
+                                int begin, int end) {
+  const size_t n = static_cast<size_t>(n_);
+  const int count = end - begin;
+  float* s = chunk_sums_.data();
+  // Outputs, one unit at a time, all patterns of the chunk side by side.
+  for (size_t k = 0; k < net.outputs.size(); ++k) {
+    const int o = net.outputs[k];
+    std::fill(s, s + count, 0.0f);
+    for (int l = net.link_begin[o]; l < net.link_begin[o + 1]; ++l) {
+      const float w = net.weight[l];
+      const float* x = out_t_.data() + net.link_src[l] * n + begin;
+      for (int i = 0; i < count; ++i) s[i] = s[i] + w * x[i];
+    }
+    for (int i = 0; i < count; ++i) {
+      const float a = activation(net.act_func[o], s[i], net.bias[o]);
+      out_t_[o * n + begin + i] = output(net.out_func[o], a);
+      deriv_[o * n + begin + i] = derivative(net.act_func[o], a);
+      if (begin + i == n_ - 1) last_output_act_[k] = a;
+    }
+  }
+  // Errors and output error signals, last output first.
+  std::fill(e_.begin() + begin, e_.begin() + end, 0.0f);
+  for (int k = static_cast<int>(net.outputs.size()) - 1; k >= 0; --k) {
+    const int o = net.outputs[k];
+    for (int p = begin; p < end; ++p) {
+      const float d = patterns.target_of(p)[k] - out_t_[o * n + p];
+      const bool skip = std::fabs(d) <= dmax;
+      skip_[k * n + p] = skip;
+      if (skip) continue;
+      e_[p] = e_[p] + d * d;
+      const float deriv = deriv_[o * n + p];
+      delta_[o * n + p] = quickprop ? static_cast<float>(d * (static_cast<double>(deriv) + 0.1)) : d * deriv;
+    }
+  }
+  for (int h : net.hidden) std::fill(acc_.begin() + h * n + begin, acc_.begin() + h * n + end, 0.0f);
+  for (int k = static_cast<int>(net.outputs.size()) - 1; k >= 0; --k) {
+    const int o = net.outputs[k];
+    const float* delta = delta_.data() + o * n;
+    const unsigned char* skip = skip_.data() + k * n;
+    for (int l = net.link_begin[o]; l < net.link_begin[o + 1]; ++l) {
+      const int src = net.link_src[l];
+      if (net.kind[src] != Kind::Hidden) continue;
+      const float w = net.weight[l];
+      float* acc = acc_.data() + src * n;
+      for (int p = begin; p < end; ++p) acc[p] = skip[p] ? acc[p] : acc[p] + w * delta[p];
+    }
+  }
+  for (auto it = net.hidden.rbegin(); it != net.hidden.rend(); ++it) {
+    const int h = *it;
+    const float* deriv = deriv_.data() + h * n;
+    const float* acc = acc_.data() + h * n;
+    float* delta = delta_.data() + h * n;
+    for (int p = begin; p < end; ++p) delta[p] = quickprop ? quickprop_delta_hidden(deriv[p], acc[p]) : deriv[p] * acc[p];
+    for (int l = net.link_begin[h]; l < net.link_begin[h + 1]; ++l) {
+      const int src = net.link_src[l];
+      if (net.kind[src] != Kind::Hidden) continue;
+      const float w = net.weight[l];
+      float* to = acc_.data() + src * n;
+      for (int p = begin; p < end; ++p) to[p] = to[p] + w * delta[p];
+    }
+  }
+  // Slope sums, pattern after pattern; the units of a block share the gathered sources.
+  float* tile = tiles_.data();
+  for (const Block& b : slope_blocks_) {
+    const size_t r_count = b.units.size(), j_count = b.sources.size();
+    for (int p = begin; p < end; ++p) {
+      float* x = gathered_.data();
+      for (size_t j = 0; j < j_count; ++j) x[j] = out_t_[b.sources[j] * n + p];
+      for (size_t r = 0; r < r_count; ++r) {
+        const int u = b.units[r];
+        const int k = net.kind[u] == Kind::Output ? trained_index_[u] - static_cast<int>(net.hidden.size()) : -1;
+        if (k >= 0 && skip_[k * n + p]) continue;
+        const float nd = -delta_[u * n + p];
+        float& bg = bias_g_[trained_index_[u]];
+        bg = bg + nd;
+        float* t = tile + r * j_count;
+        for (size_t j = 0; j < j_count; ++j) t[j] = t[j] + nd * x[j];
+      }
+    }
+    tile += r_count * j_count;
+  }
+  for (int p = begin; p < end; ++p) error_ = error_ + e_[p];
+}
+
+float ExactBatchGradient::run(const ElmanNetwork& net, NetState& state, const PatternData& patterns, bool quickprop,
+                              float dmax, std::vector<float>& g) {
+  build(net);
+  n_ = patterns.count;
+  const size_t n = static_cast<size_t>(n_), units = static_cast<size_t>(net.unit_count);
+  out_t_.resize(units * n);
+  deriv_.resize(units * n);
+  acc_.resize(units * n);
+  delta_.resize(units * n);
+  skip_.resize(net.outputs.size() * n);
+  e_.resize(n);
+  chunk_sums_.resize(n);
+  last_output_act_.resize(net.outputs.size());
+  // The slope sums continue from g (Quickprop seeds them with its decay term).
+  tiles_.clear();
+  for (const Block& b : slope_blocks_)
+    for (int u : b.units)
+      for (size_t j = 0; j < b.sources.size(); ++j) tiles_.push_back(g[net.unit_count + net.link_begin[u] + j]);
+  bias_g_.resize(trained_.size());
+  for (size_t i = 0; i < trained_.size(); ++i) bias_g_[i] = g[trained_[i]];
+
+  reset_contexts(net, state);
+  error_ = 0.0f;
+  if (n_ < 2 * kChunk) {
+    sweep(net, state, patterns, 0, n_);
+    finish(net, patterns, quickprop, dmax, 0, n_);
+  } else {
+    // The sweep runs ahead; the second thread takes finished chunks in order,
+    // so the error and slope sums still run over the patterns in file order.
+    std::mutex mutex;
+    std::condition_variable ready;
+    int swept = 0;
+    std::thread worker([&] {
+      for (int begin = 0; begin < n_; begin += kChunk) {
+        const int end = std::min(n_, begin + kChunk);
+        {
+          std::unique_lock<std::mutex> lock(mutex);
+          ready.wait(lock, [&] { return swept >= end; });
+        }
+        finish(net, patterns, quickprop, dmax, begin, end);
+      }
+    });
+    for (int begin = 0; begin < n_; begin += kChunk) {
+      const int end = std::min(n_, begin + kChunk);
+      sweep(net, state, patterns, begin, end);
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        swept = end;
+      }
+      ready.notify_one();
+    }
+    worker.join();
+  }
+  for (size_t k = 0; k < net.outputs.size(); ++k) {
+    const int o = net.outputs[k];
+    state.act[o] = last_output_act_[k];
+    state.out[o] = out_t_[o * n + n - 1];
+  }
+  const float* tile = tiles_.data();
+  for (const Block& b : slope_blocks_)
+    for (int u : b.units)
+      for (size_t j = 0; j < b.sources.size(); ++j) g[net.unit_count + net.link_begin[u] + j] = *tile++;
+  for (size_t i = 0; i < trained_.size(); ++i) g[trained_[i]] = bias_g_[i];
+  return error_;
+}
+
+}  // namespace elman

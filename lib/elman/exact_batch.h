@@ -1,0 +1,59 @@
+#pragma once
+// The exact gradient of JE_Rprop/JE_Quickprop, reorganised for speed
+// without changing a single rounding: every per-unit sum, every slope sum
+// over the patterns and the error sum keep SNNS's order (ELMAN.md §5.4).
+//
+// Only the hidden units and the contexts need to run pattern by pattern
+// (the recurrence). When no context reads an output unit (Elman nets), the
+// outputs, errors, error signals and slope sums are computed afterwards,
+// pattern-independent parts vectorised across patterns, and on a second
+// thread that follows the sweep chunk by chunk.
+#include <vector>
+
+#include "lib/elman/network.h"
+#include "lib/elman/training.h"
+
+namespace elman {
+
+class ExactBatchGradient {
+ public:
+  // Whether the net has the shape this engine handles (no context reads an output unit).
+  static bool applies(const ElmanNetwork& net);
+
+  // Adds the cycle's slopes to g exactly as the per-pattern loop would,
+  // leaves `state` as SNNS leaves it, returns the SSE.
+  float run(const ElmanNetwork& net, NetState& state, const PatternData& patterns, bool quickprop, float dmax,
+            std::vector<float>& g);
+
+ private:
+  void build(const ElmanNetwork& net);
+  void sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin, int end);
+  void finish(const ElmanNetwork& net, const PatternData& patterns, bool quickprop, float dmax, int begin, int end);
+
+  // Units sharing one source list (same sources at every link position),
+  // computed side by side.
+  struct Block {
+    std::vector<int> units;
+    std::vector<int> sources;  // memory order, shared
+    std::vector<float> w;      // [position][unit in block]
+  };
+  std::vector<Block> hidden_blocks_;  // in an order that respects dependencies
+  std::vector<Block> slope_blocks_;   // hidden and output units, for the slope sums
+  std::vector<int> trained_;          // hidden (topological) then outputs
+  std::vector<int> trained_index_;    // unit -> index in trained_, or -1
+
+  int n_ = 0;
+  std::vector<float> out_t_;   // [unit][pattern]
+  std::vector<float> deriv_;   // [unit][pattern], hidden and output units
+  std::vector<float> acc_;     // [unit][pattern]
+  std::vector<float> delta_;   // [unit][pattern], SNNS's delta (not negated)
+  std::vector<unsigned char> skip_;  // [output k][pattern]: inside the tolerance
+  std::vector<float> e_;       // [pattern]
+  std::vector<float> tiles_;   // slope sums per block, [block][unit][position]
+  std::vector<float> bias_g_;  // per trained unit
+  std::vector<float> sums_, gathered_, last_output_act_;
+  std::vector<float> chunk_sums_;  // [pattern in chunk]
+  float error_ = 0.0f;
+};
+
+}  // namespace elman
