@@ -247,11 +247,6 @@ int float_to_int(float v) {
 // abs() of C on x86: abs(INT_MIN) stays INT_MIN.
 int c_abs(int v) { return v == INT_MIN ? INT_MIN : std::abs(v); }
 
-// A name token's text as SNNS keeps it (strdup stops at a NUL byte).
-std::string c_string(std::string_view text) {
-  return std::string(text.substr(0, std::min(text.size(), text.find('\0'))));
-}
-
 bool has_suffix(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
@@ -286,6 +281,14 @@ class Parser {
   }
 
   static float value(const Token& t) { return pattern_number(t.text); }
+
+  // SNNS keeps a name as a C string, cut at a NUL byte, and may then write a
+  // file it cannot read back ("V1.0<NUL>" becomes the version-like "V1.0").
+  // We refuse such names instead.
+  std::string name_text(const Token& t) const {
+    if (t.text.find('\0') != std::string_view::npos) fail(t, "name contains a NUL byte");
+    return std::string(t.text);
+  }
 
   // The entries of a "[ d1 d2 ]" list whose "[" has been read; each at least
   // 1, at most two of them.
@@ -377,7 +380,7 @@ class Parser {
     }
     if (last_.kind == Tok::RemapFunction) {
       remap_token_ = expect(Tok::Name);
-      set_.remap_function = c_string(remap_token_.text);
+      set_.remap_function = name_text(remap_token_);
       last_ = next();
       if (last_.kind == Tok::RemapParameters) {
         expect(Tok::LBracket);
@@ -452,8 +455,7 @@ class Parser {
       if (declared_classes_ != 0 && !(input && set_.output_units > 0)) {
         last_ = scanner_.next(true);
         if (last_.kind != Tok::Name) syntax_error(last_);
-        pattern.class_name = c_string(last_.text);
-        if (pattern.class_name.empty()) fail(last_, "class name starts with a NUL byte");
+        pattern.class_name = name_text(last_);
         classes.insert(pattern.class_name);
       }
       if (set_.output_units > 0) next_is_input = !next_is_input;

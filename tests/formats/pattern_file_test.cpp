@@ -345,14 +345,18 @@ TEST(PatternFile, RefusesCompressedFileNames) {
   }
 }
 
-TEST(PatternFile, CutsNamesAtANulByteAsSnnsDoes) {
+TEST(PatternFile, RefusesNulBytesInNames) {
+  // SNNS would cut "V1.0<NUL>x" to "V1.0" and write a file it cannot read.
   std::string text = "SNNS pattern definition file V4.2\ngenerated at x\nNo. of patterns : 2\n"
-                     "No. of input units : 1\nNo. of classes : 1\n1 ab";
+                     "No. of input units : 1\nNo. of classes : 2\n1 V1.0";
   text += '\0';
-  text += "cd 2 ab\n";
-  snns::PatternSet set = read(text);
-  EXPECT_EQ(set.patterns[0].class_name, "ab");
-  EXPECT_EQ(set.class_names().size(), 1u);
+  text += "x 2 b\n";
+  expect_error(text, 6, "name contains a NUL byte");
+  // Elsewhere (in a comment) a NUL byte is harmless.
+  std::string comment = file("# a");
+  comment += '\0';
+  comment += "b\n0 1\n";
+  EXPECT_NO_THROW(read(comment));
 }
 
 TEST(PatternFile, WritesValuesBeyondFloatRangeAsInf) {
