@@ -3,7 +3,9 @@
 #include <ode/ode.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <mutex>
 #include <random>
@@ -13,12 +15,20 @@ namespace robot {
 
 namespace {
 
+// ODE's non-fatal messages (e.g. "LCP internal error, s <= 0" with paws on
+// floor boxes) are counted instead of printed: a run goes on after them.
+std::atomic<long> ode_messages{0};
+void count_ode_message(int, const char*, va_list) { ++ode_messages; }
+
 // dInitODE2/dCloseODE once per process, however many Simulations exist.
 class OdeLibrary {
  public:
   OdeLibrary() {
     std::lock_guard<std::mutex> lock(mutex());
-    if (count()++ == 0) dInitODE2(0);
+    if (count()++ == 0) {
+      dInitODE2(0);
+      dSetMessageHandler(count_ode_message);
+    }
     dAllocateODEDataForThread(dAllocateMaskAll);
   }
   ~OdeLibrary() {
@@ -91,6 +101,7 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
   soft_erp_ = h * c.stiffness / (h * c.stiffness + c.damping);
   soft_cfm_ = 1.0 / (h * c.stiffness + c.damping);
 
+  messages_at_start_ = ode_messages;
   Ode& o = *ode_;
   // ODE's one global random generator would otherwise carry over from
   // earlier runs in the process.
@@ -220,6 +231,8 @@ void Simulation::set_motor(int joint, double velocity, double max_force) {
   dJointSetHingeParam(j, dParamVel, velocity);
   dJointSetHingeParam(j, dParamFMax, max_force * options_.motor_scale);
 }
+
+long Simulation::solver_messages() const { return ode_messages - messages_at_start_; }
 
 double Simulation::time() const { return options_.start_time + steps_ * options_.physics_step; }
 

@@ -106,6 +106,9 @@ class Simulation {
   // Contact of the body box with the floor in the last physics step.
   bool body_floor_contact() const { return body_contact_; }
   int contact_points() const { return contact_points_; }
+  // ODE messages (non-fatal solver warnings) since construction; counted
+  // process-wide, so they include other Simulations running meanwhile.
+  long solver_messages() const;
   Pose body_pose() const;
   std::vector<LinkPose> link_poses() const;
 
@@ -125,6 +128,7 @@ class Simulation {
   bool body_contact_ = false;
   int contact_points_ = 0;
   double soft_erp_ = 0, soft_cfm_ = 0;
+  long messages_at_start_ = 0;
 };
 
 // Roll (about the walking axis, left side up positive), pitch (nose up

@@ -76,6 +76,7 @@ WalkSummary WalkMetrics::finish(const Simulation& sim, double wall_seconds) cons
   s.gait_period = signal_period(hip_times_, hip_angles_);
   s.control_steps = control_steps_;
   s.physics_steps = sim.steps();
+  s.solver_messages = sim.solver_messages();
   return s;
 }
 
@@ -102,7 +103,7 @@ double signal_period(const std::vector<double>& times, const std::vector<double>
 std::string summary_tsv_header() {
   return "distance_m\tlateral_drift_m\theading_change_deg\tmax_roll_deg\tmax_pitch_deg\tfell\tfall_time_s\t"
          "sim_seconds\twall_seconds\tmean_speed_mps\trms_hip_deg\trms_knee_deg\trms_ankle_deg\trms_all_deg\t"
-         "duty_fl\tduty_fr\tduty_rl\tduty_rr\tgait_period_s\tcontrol_steps\tphysics_steps\n";
+         "duty_fl\tduty_fr\tduty_rl\tduty_rr\tgait_period_s\tcontrol_steps\tphysics_steps\tsolver_messages\n";
 }
 
 std::string summary_tsv_row(const WalkSummary& s) {
@@ -111,11 +112,11 @@ std::string summary_tsv_row(const WalkSummary& s) {
   char row[512];
   std::snprintf(row, sizeof row,
                 "%.4f\t%.4f\t%.3f\t%.3f\t%.3f\t%d\t%s\t%.3f\t%.3f\t%.5f\t%.3f\t%.3f\t%.3f\t%.3f\t%.4f\t%.4f\t%.4f\t"
-                "%.4f\t%.4f\t%ld\t%ld\n",
+                "%.4f\t%.4f\t%ld\t%ld\t%ld\n",
                 s.distance, s.lateral_drift, s.heading_change, s.max_roll, s.max_pitch, s.fell ? 1 : 0, fall,
                 s.sim_seconds, s.wall_seconds, s.mean_speed, s.tracking_rms[0], s.tracking_rms[1],
                 s.tracking_rms[2], s.tracking_rms_all, s.bumper_duty[0], s.bumper_duty[1], s.bumper_duty[2],
-                s.bumper_duty[3], s.gait_period, s.control_steps, s.physics_steps);
+                s.bumper_duty[3], s.gait_period, s.control_steps, s.physics_steps, s.solver_messages);
   return row;
 }
 
@@ -131,12 +132,12 @@ std::string summary_text(const WalkSummary& s) {
                 "max roll %.2f deg, max pitch %.2f deg, %s\n"
                 "joint tracking RMS hip %.2f, knee %.2f, ankle %.2f deg (all %.2f)\n"
                 "bumper duty FL %.3f, FR %.3f, RL %.3f, RR %.3f; gait period %.3f s\n"
-                "simulated %.1f s in %.2f s wall (%.1fx real time)\n",
+                "simulated %.1f s in %.2f s wall (%.1fx real time), %ld ODE solver messages\n",
                 s.distance, s.mean_speed, s.lateral_drift,
                 s.heading_change, s.max_roll, s.max_pitch, fall, s.tracking_rms[0], s.tracking_rms[1],
                 s.tracking_rms[2], s.tracking_rms_all, s.bumper_duty[0], s.bumper_duty[1], s.bumper_duty[2],
                 s.bumper_duty[3], s.gait_period, s.sim_seconds, s.wall_seconds,
-                s.wall_seconds > 0 ? s.sim_seconds / s.wall_seconds : 0.0);
+                s.wall_seconds > 0 ? s.sim_seconds / s.wall_seconds : 0.0, s.solver_messages);
   return text;
 }
 

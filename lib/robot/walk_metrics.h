@@ -26,6 +26,7 @@ struct WalkSummary {
   double gait_period = 0;                // s, from the FL hip angle; 0 = no cycle found
   long control_steps = 0;
   long physics_steps = 0;
+  long solver_messages = 0;  // ODE warnings such as "LCP internal error"
 };
 
 class WalkMetrics {

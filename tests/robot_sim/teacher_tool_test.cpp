@@ -43,9 +43,7 @@ TEST(OdeTeacher, PatternFilesHold16InputsAnd12OutputsSplitAtK) {
   const std::string text = read_file(dir + "/l.pat");
   EXPECT_NE(text.find("No. of input units : 16\n"), std::string::npos);
   EXPECT_NE(text.find("No. of output units : 12\n"), std::string::npos);
-  EXPECT_NE(text.find("generated at Tue Nov 14 22:13:20 2023") == std::string::npos &&
-                text.find("generated at Tue Nov 14") == std::string::npos,
-            true);
+  EXPECT_EQ(text.rfind("SNNS pattern definition file V4.2\ngenerated at ", 0), 0u);
   const snns::PatternSet learn = snns::read_pattern_file(text, "l.pat");
   const snns::PatternSet test = snns::read_pattern_file(read_file(dir + "/t.pat"), "t.pat");
   ASSERT_EQ(learn.patterns.size(), 60u);
