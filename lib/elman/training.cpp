@@ -3,8 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "lib/elman/exact_batch.h"
-#include "lib/elman/fast.h"
+#include "lib/elman/batch_gradient.h"
 
 namespace elman {
 
@@ -187,13 +186,9 @@ float Trainer::train_cycle(ElmanNetwork& net, NetState& state, const PatternData
 // Sections 5.3/5.4: per pattern forward, slopes into g_, context update.
 float Trainer::gradient(const ElmanNetwork& net, NetState& state, const PatternData& patterns, bool quickprop,
                         float dmax, float teacher) {
-  if (fast_) {
-    if (!fast_engine_) fast_engine_ = std::make_shared<FastGradient>();
-    return fast_engine_->run(net, state, patterns, quickprop, dmax, teacher, g_);
-  }
-  if (ExactBatchGradient::applies(net)) {
-    if (!exact_engine_) exact_engine_ = std::make_shared<ExactBatchGradient>();
-    return exact_engine_->run(net, state, patterns, quickprop, dmax, g_);
+  if (BatchGradient::applies(net)) {
+    if (!batch_) batch_ = std::make_shared<BatchGradient>(fast_);
+    return batch_->run(net, state, patterns, quickprop, dmax, g_);
   }
   reset_contexts(net, state);
   float* g = g_.data();

@@ -11,8 +11,7 @@
 
 namespace elman {
 
-class FastGradient;
-class ExactBatchGradient;
+class BatchGradient;
 
 // Fixed-size patterns as flat float arrays, in file order.
 struct PatternData {
@@ -112,8 +111,8 @@ float quickprop_step(float value, float& g, float& p, float& s, const QuickpropO
 // state between cycles and SNNS's "needs initialisation" flags.
 class Trainer {
  public:
-  // fast: JE_Rprop and JE_Quickprop compute the gradient in float with free
-  // summation order, batched over patterns (not bit-identical to SNNS).
+  // fast: JE_Rprop and JE_Quickprop on Elman nets use float approximations
+  // and reordered sums (batch_gradient.h; not bit-identical to SNNS).
   explicit Trainer(LearnSpec spec, bool fast = false);
 
   // One trainNet(): one cycle over all patterns in file order. Returns SSE.
@@ -140,8 +139,7 @@ class Trainer {
   // Per parameter (bias u -> u, link l -> unit_count + l).
   std::vector<float> g_, s_, delta_, prev_;
   std::vector<float> acc_, saved_;
-  std::shared_ptr<FastGradient> fast_engine_;
-  std::shared_ptr<ExactBatchGradient> exact_engine_;
+  std::shared_ptr<BatchGradient> batch_;  // the gradient of JE_Rprop/JE_Quickprop for Elman nets
 };
 
 // Sections 3 and 4, exposed for the engines and the tests.

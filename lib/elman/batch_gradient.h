@@ -1,7 +1,10 @@
 #pragma once
-// The exact gradient of JE_Rprop/JE_Quickprop, reorganised for speed
-// without changing a single rounding: every per-unit sum, every slope sum
+// The gradient of JE_Rprop/JE_Quickprop, reorganised for speed. Exact
+// mode changes not a single rounding: every per-unit sum, every slope sum
 // over the patterns and the error sum keep SNNS's order (ELMAN.md §5.4).
+// Fast mode gives that up: hidden TanH/logistic blocks use Eigen's
+// vectorised float approximations and the slope sums are matrix products
+// over chunks of patterns (so not bit-identical to SNNS).
 //
 // Only the hidden units and the contexts need to run pattern by pattern
 // (the recurrence). When no context reads an output unit (Elman nets), the
@@ -15,8 +18,10 @@
 
 namespace elman {
 
-class ExactBatchGradient {
+class BatchGradient {
  public:
+  explicit BatchGradient(bool fast) : fast_(fast) {}
+
   // Whether the net has the shape this engine handles (no context reads an output unit).
   static bool applies(const ElmanNetwork& net);
 
@@ -36,7 +41,10 @@ class ExactBatchGradient {
     std::vector<int> units;
     std::vector<int> sources;  // memory order, shared
     std::vector<float> w;      // [position][unit in block]
+    std::vector<float> bias;
+    bool uniform_tanh = false;  // all Act_TanH with Out_Identity (fast mode vectorises them)
   };
+  bool fast_;
   std::vector<Block> hidden_blocks_;  // in an order that respects dependencies
   std::vector<Block> slope_blocks_;   // hidden and output units, for the slope sums
   std::vector<int> trained_;          // hidden (topological) then outputs
@@ -53,6 +61,7 @@ class ExactBatchGradient {
   std::vector<float> bias_g_;  // per trained unit
   std::vector<float> sums_, gathered_, last_output_act_;
   std::vector<float> chunk_sums_;  // [pattern in chunk]
+  std::vector<float> chunk_x_, chunk_d_, chunk_g_;  // fast mode's matrix operands
   float error_ = 0.0f;
 };
 

@@ -1,4 +1,6 @@
-#include "lib/elman/exact_batch.h"
+#include "lib/elman/batch_gradient.h"
+
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
@@ -34,6 +36,11 @@ std::vector<Block> blocks_of(const ElmanNetwork& net, const std::vector<int>& or
   }
   for (Block& b : blocks) {
     const size_t r_count = b.units.size(), j_count = b.sources.size();
+    b.uniform_tanh = true;
+    for (int u : b.units) {
+      b.bias.push_back(net.bias[u]);
+      b.uniform_tanh = b.uniform_tanh && net.act_func[u] == ActFunc::TanH && net.out_func[u] == OutFunc::Identity;
+    }
     b.w.resize(r_count * j_count);
     for (size_t r = 0; r < r_count; ++r)
       for (size_t j = 0; j < j_count; ++j) b.w[j * r_count + r] = net.weight[net.link_begin[b.units[r]] + j];
@@ -47,14 +54,14 @@ float quickprop_delta_hidden(float deriv, float acc) {
 
 }  // namespace
 
-bool ExactBatchGradient::applies(const ElmanNetwork& net) {
+bool BatchGradient::applies(const ElmanNetwork& net) {
   for (int c : net.contexts)
     for (int l = net.link_begin[c]; l < net.link_begin[c + 1]; ++l)
       if (net.kind[net.link_src[l]] == Kind::Output) return false;
   return true;
 }
 
-void ExactBatchGradient::build(const ElmanNetwork& net) {
+void BatchGradient::build(const ElmanNetwork& net) {
   hidden_blocks_ = blocks_of<Block>(net, net.hidden);
   trained_ = net.hidden;
   trained_.insert(trained_.end(), net.outputs.begin(), net.outputs.end());
@@ -68,7 +75,7 @@ void ExactBatchGradient::build(const ElmanNetwork& net) {
   gathered_.resize(longest);
 }
 
-void ExactBatchGradient::sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin,
+void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin,
                                int end) {
   const size_t n = static_cast<size_t>(n_);
   for (int p = begin; p < end; ++p) {
@@ -88,6 +95,16 @@ void ExactBatchGradient::sweep(const ElmanNetwork& net, NetState& state, const P
         const float* w = b.w.data() + j * r_count;
         for (size_t r = 0; r < r_count; ++r) s[r] = s[r] + w[r] * x;
       }
+      if (fast_ && b.uniform_tanh) {
+        Eigen::Map<Eigen::ArrayXf> v(s, static_cast<Eigen::Index>(r_count));
+        v = (v + Eigen::Map<const Eigen::ArrayXf>(b.bias.data(), v.size())).tanh();
+        for (size_t r = 0; r < r_count; ++r) {
+          const int u = b.units[r];
+          state.act[u] = state.out[u] = s[r];
+          deriv_[u * n + p] = 1.0f - s[r] * s[r];
+        }
+        continue;
+      }
       for (size_t r = 0; r < r_count; ++r) {
         const int u = b.units[r];
         const float a = activation(net.act_func[u], s[r], net.bias[u]);
@@ -102,7 +119,7 @@ void ExactBatchGradient::sweep(const ElmanNetwork& net, NetState& state, const P
   }
 }
 
-void ExactBatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns, bool quickprop, float dmax,
+void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns, bool quickprop, float dmax,
                                 int begin, int end) {
   const size_t n = static_cast<size_t>(n_);
   const int count = end - begin;
@@ -125,12 +142,14 @@ void ExactBatchGradient::finish(const ElmanNetwork& net, const PatternData& patt
   }
   // Errors and output error signals, last output first.
   std::fill(e_.begin() + begin, e_.begin() + end, 0.0f);
+  bool any_skip = false;
   for (int k = static_cast<int>(net.outputs.size()) - 1; k >= 0; --k) {
     const int o = net.outputs[k];
     for (int p = begin; p < end; ++p) {
       const float d = patterns.target_of(p)[k] - out_t_[o * n + p];
       const bool skip = std::fabs(d) <= dmax;
       skip_[k * n + p] = skip;
+      any_skip = any_skip || skip;
       if (skip) continue;
       e_[p] = e_[p] + d * d;
       const float deriv = deriv_[o * n + p];
@@ -147,7 +166,11 @@ void ExactBatchGradient::finish(const ElmanNetwork& net, const PatternData& patt
       if (net.kind[src] != Kind::Hidden) continue;
       const float w = net.weight[l];
       float* acc = acc_.data() + src * n;
-      for (int p = begin; p < end; ++p) acc[p] = skip[p] ? acc[p] : acc[p] + w * delta[p];
+      if (any_skip) {
+        for (int p = begin; p < end; ++p) acc[p] = skip[p] ? acc[p] : acc[p] + w * delta[p];
+      } else {
+        for (int p = begin; p < end; ++p) acc[p] = acc[p] + w * delta[p];
+      }
     }
   }
   for (auto it = net.hidden.rbegin(); it != net.hidden.rend(); ++it) {
@@ -155,7 +178,11 @@ void ExactBatchGradient::finish(const ElmanNetwork& net, const PatternData& patt
     const float* deriv = deriv_.data() + h * n;
     const float* acc = acc_.data() + h * n;
     float* delta = delta_.data() + h * n;
-    for (int p = begin; p < end; ++p) delta[p] = quickprop ? quickprop_delta_hidden(deriv[p], acc[p]) : deriv[p] * acc[p];
+    if (quickprop) {
+      for (int p = begin; p < end; ++p) delta[p] = quickprop_delta_hidden(deriv[p], acc[p]);
+    } else {
+      for (int p = begin; p < end; ++p) delta[p] = deriv[p] * acc[p];
+    }
     for (int l = net.link_begin[h]; l < net.link_begin[h + 1]; ++l) {
       const int src = net.link_src[l];
       if (net.kind[src] != Kind::Hidden) continue;
@@ -164,8 +191,36 @@ void ExactBatchGradient::finish(const ElmanNetwork& net, const PatternData& patt
       for (int p = begin; p < end; ++p) to[p] = to[p] + w * delta[p];
     }
   }
-  // Slope sums, pattern after pattern; the units of a block share the gathered sources.
   float* tile = tiles_.data();
+  if (fast_ && !any_skip) {
+    // Slope sums as one matrix product per block: tile += (-delta) · sourcesᵀ.
+    using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic>;
+    for (const Block& b : slope_blocks_) {
+      const Eigen::Index r_count = static_cast<Eigen::Index>(b.units.size());
+      const Eigen::Index j_count = static_cast<Eigen::Index>(b.sources.size());
+      chunk_x_.resize(static_cast<size_t>(count) * j_count);
+      chunk_d_.resize(static_cast<size_t>(count) * r_count);
+      for (Eigen::Index j = 0; j < j_count; ++j)
+        std::copy_n(out_t_.data() + b.sources[j] * n + begin, count, chunk_x_.data() + j * count);
+      for (Eigen::Index r = 0; r < r_count; ++r) {
+        const float* d = delta_.data() + b.units[r] * n + begin;
+        float& bg = bias_g_[trained_index_[b.units[r]]];
+        for (int i = 0; i < count; ++i) {
+          chunk_d_[r * count + i] = -d[i];
+          bg += -d[i];
+        }
+      }
+      Eigen::Map<const Matrix> x(chunk_x_.data(), count, j_count);
+      Eigen::Map<const Matrix> d(chunk_d_.data(), count, r_count);
+      // tile is [unit][position], i.e. a column-major j_count × r_count matrix.
+      Eigen::Map<Matrix> t(tile, j_count, r_count);
+      t.noalias() += x.transpose() * d;
+      tile += r_count * j_count;
+    }
+    for (int p = begin; p < end; ++p) error_ = error_ + e_[p];
+    return;
+  }
+  // Slope sums, pattern after pattern; the units of a block share the gathered sources.
   for (const Block& b : slope_blocks_) {
     const size_t r_count = b.units.size(), j_count = b.sources.size();
     for (int p = begin; p < end; ++p) {
@@ -174,7 +229,7 @@ void ExactBatchGradient::finish(const ElmanNetwork& net, const PatternData& patt
       for (size_t r = 0; r < r_count; ++r) {
         const int u = b.units[r];
         const int k = net.kind[u] == Kind::Output ? trained_index_[u] - static_cast<int>(net.hidden.size()) : -1;
-        if (k >= 0 && skip_[k * n + p]) continue;
+        if (any_skip && k >= 0 && skip_[k * n + p]) continue;
         const float nd = -delta_[u * n + p];
         float& bg = bias_g_[trained_index_[u]];
         bg = bg + nd;
@@ -187,7 +242,7 @@ void ExactBatchGradient::finish(const ElmanNetwork& net, const PatternData& patt
   for (int p = begin; p < end; ++p) error_ = error_ + e_[p];
 }
 
-float ExactBatchGradient::run(const ElmanNetwork& net, NetState& state, const PatternData& patterns, bool quickprop,
+float BatchGradient::run(const ElmanNetwork& net, NetState& state, const PatternData& patterns, bool quickprop,
                               float dmax, std::vector<float>& g) {
   build(net);
   n_ = patterns.count;
