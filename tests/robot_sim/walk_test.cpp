@@ -133,6 +133,19 @@ TEST(Walk, LateralPushRollsTheBodyAndAHardOneTopplesIt) {
   EXPECT_LT(toppled.fall_time, 1.5);
 }
 
+// KNOWN-GOOD §7: with the paper's 50% duty factor only the trot stands; the
+// lateral-sequence walk rolls over at 2.35 s.
+TEST(Walk, LateralSequenceWalkRollsOverEarly) {
+  const RobotModel m;
+  TeacherOptions t;
+  t.gait.phases = gait_phases("walk");
+  Teacher teacher(m, t);
+  const WalkSummary s = run_walk(m, short_run(teacher, 80), teacher);
+  EXPECT_TRUE(s.fell);
+  EXPECT_NEAR(s.fall_time, 2.35, 0.2);
+  EXPECT_GT(s.max_roll, 45);
+}
+
 TEST(Walk, RoughFloorIsSeededAndChangesTheWalk) {
   const RobotModel m;
   // A fresh teacher per run: Powell's warm start carries over otherwise.
