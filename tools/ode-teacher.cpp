@@ -108,6 +108,13 @@ class Recorder : public WalkObserver {
   std::ostringstream trajectory_;
 };
 
+// A double option whose default shows as %g in --help.
+cli::po::typed_value<double>* number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return cli::po::value<double>()->default_value(v, text);
+}
+
 std::array<double, kLegs> parse_phases(const std::string& text) {
   std::array<double, kLegs> phases{};
   std::istringstream in(text);
@@ -233,35 +240,35 @@ int main(int argc, char** argv) {
     ("seed", po::value<std::uint64_t>()->default_value(1), "seed for --input-noise and the rough floor")
     ("log-trajectory", po::value<std::string>(), "TSV per control step: body pose, angles, targets (deg), bumpers")
     ("summary", po::value<std::string>(), "walk summary TSV (- = stdout); always also on stderr")
-    ("input-noise", po::value<double>()->default_value(0), "Gaussian noise SD (deg) on the angles written as inputs")
-    ("margin", po::value<double>()->default_value(0.1), "scaling margin m (fraction of the joint range)")
+    ("input-noise", number(0), "Gaussian noise SD (deg) on the angles written as inputs")
+    ("margin", number(0.1), "scaling margin m (fraction of the joint range)")
     ("gait", po::value<std::string>()->default_value("trot"), "trot, walk, pace, bound or pronk")
     ("phases", po::value<std::string>(), "phase offsets FL,FR,RL,RR (fractions of the period), overrides --gait")
-    ("period", po::value<double>()->default_value(gait.period), "gait period T (s)")
-    ("dt", po::value<double>()->default_value(run_options.control_step), "control step (s)")
-    ("x0", po::value<double>()->default_value(gait.x0 * 100), "ellipse centre x relative to the hip (cm, + = backward)")
-    ("y0", po::value<double>()->default_value(gait.y0 * 100), "ellipse centre y relative to the hip (cm)")
-    ("length", po::value<double>()->default_value(gait.length * 100), "step length l (cm)")
-    ("height", po::value<double>()->default_value(gait.height * 100), "swing height h (cm)")
+    ("period", number(gait.period), "gait period T (s)")
+    ("dt", number(run_options.control_step), "control step (s)")
+    ("x0", number(gait.x0 * 100), "ellipse centre x relative to the hip (cm, + = backward)")
+    ("y0", number(gait.y0 * 100), "ellipse centre y relative to the hip (cm)")
+    ("length", number(gait.length * 100), "step length l (cm)")
+    ("height", number(gait.height * 100), "swing height h (cm)")
     ("ik", po::value<std::string>()->default_value("powell"), "powell or analytic")
     ("ik-table", "solve the IK once per gait phase and reuse it (the teacher is periodic)")
-    ("physics-step", po::value<double>()->default_value(sim.physics_step), "dWorldStep size (s)")
+    ("physics-step", number(sim.physics_step), "dWorldStep size (s)")
     ("solver", po::value<std::string>()->default_value("step"), "step (dWorldStep) or quick (dWorldQuickStep)")
     ("quick-iterations", po::value<int>()->default_value(sim.quick_step_iterations), "dWorldQuickStep iterations")
-    ("body-mass", po::value<double>()->default_value(model.body_mass), "body box mass (kg)")
-    ("hip-z", po::value<double>()->default_value(model.hip_z * 100), "lateral hip offset from the centre line (cm)")
+    ("body-mass", number(model.body_mass), "body box mass (kg)")
+    ("hip-z", number(model.hip_z * 100), "lateral hip offset from the centre line (cm)")
     ("contacts", po::value<int>()->default_value(model.contact.max_points), "contact points per geom pair")
-    ("friction", po::value<double>()->default_value(model.contact.friction), "Coulomb friction mu")
-    ("kp", po::value<double>()->default_value(model.contact.stiffness), "contact stiffness per point (N/m)")
-    ("kd", po::value<double>()->default_value(model.contact.damping), "contact damping per point (N s/m)")
-    ("settle", po::value<double>()->default_value(run_options.settle_time), "seconds holding the start pose")
-    ("gain", po::value<double>()->default_value(motor.gain), "motor law k (1/s)")
-    ("max-torque", po::value<double>()->default_value(motor.max_torque), "motor law tau_max (N m)")
-    ("payload", po::value<double>()->default_value(sim.payload), "extra body mass (kg)")
-    ("motor-scale", po::value<double>()->default_value(sim.motor_scale), "factor on every motor's tau_max")
-    ("push-time", po::value<double>()->default_value(-1), "gait time of a lateral push (s); < 0 = none")
-    ("push-impulse", po::value<double>()->default_value(0), "push impulse along +z (N s)")
-    ("rough-height", po::value<double>()->default_value(sim.rough.max_height), "rough floor box height H (m); 0 = flat")
+    ("friction", number(model.contact.friction), "Coulomb friction mu")
+    ("kp", number(model.contact.stiffness), "contact stiffness per point (N/m)")
+    ("kd", number(model.contact.damping), "contact damping per point (N s/m)")
+    ("settle", number(run_options.settle_time), "seconds holding the start pose")
+    ("gain", number(motor.gain), "motor law k (1/s)")
+    ("max-torque", number(motor.max_torque), "motor law tau_max (N m)")
+    ("payload", number(sim.payload), "extra body mass (kg)")
+    ("motor-scale", number(sim.motor_scale), "factor on every motor's tau_max")
+    ("push-time", number(-1), "gait time of a lateral push (s); < 0 = none")
+    ("push-impulse", number(0), "push impulse along +z (N s)")
+    ("rough-height", number(sim.rough.max_height), "rough floor box height H (m); 0 = flat")
     ("rough-boxes", po::value<int>()->default_value(sim.rough.boxes), "number of rough floor boxes");
   // clang-format on
   const cli::ToolInfo info{"ode-teacher", "ode-teacher [options]",
