@@ -44,8 +44,28 @@ std::vector<Block> blocks_of(const ElmanNetwork& net, const std::vector<int>& or
     b.w.resize(r_count * j_count);
     for (size_t r = 0; r < r_count; ++r)
       for (size_t j = 0; j < j_count; ++j) b.w[j * r_count + r] = net.weight[net.link_begin[b.units[r]] + j];
+    b.lanes = r_count <= 8 ? 8 : (r_count <= 16 ? 16 : 0);
+    if (b.lanes) {
+      b.padded.assign(static_cast<size_t>(b.lanes) * j_count, 0.0f);
+      for (size_t r = 0; r < r_count; ++r)
+        for (size_t j = 0; j < j_count; ++j) b.padded[j * b.lanes + r] = b.w[j * r_count + r];
+    }
   }
   return blocks;
+}
+
+// The sums of a block of at most L units, kept in registers; lanes beyond
+// the block's units carry zero weights and are not used.
+template <int L, typename Block>
+void block_sums(const Block& b, const float* out, float* result) {
+  float s[L] = {};
+  const float* w = b.padded.data();
+  for (int src : b.sources) {
+    const float x = out[src];
+    for (int r = 0; r < L; ++r) s[r] = s[r] + w[r] * x;
+    w += L;
+  }
+  std::copy_n(s, b.units.size(), result);
 }
 
 float quickprop_delta_hidden(float deriv, float acc) {
@@ -88,12 +108,18 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
     for (const Block& b : hidden_blocks_) {
       const size_t r_count = b.units.size();
       float* s = sums_.data();
-      std::fill(s, s + r_count, 0.0f);
       // Side by side, but each unit's sum still runs over its links in memory order.
-      for (size_t j = 0; j < b.sources.size(); ++j) {
-        const float x = state.out[b.sources[j]];
-        const float* w = b.w.data() + j * r_count;
-        for (size_t r = 0; r < r_count; ++r) s[r] = s[r] + w[r] * x;
+      if (b.lanes == 8) {
+        block_sums<8>(b, state.out.data(), s);
+      } else if (b.lanes == 16) {
+        block_sums<16>(b, state.out.data(), s);
+      } else {
+        std::fill(s, s + r_count, 0.0f);
+        for (size_t j = 0; j < b.sources.size(); ++j) {
+          const float x = state.out[b.sources[j]];
+          const float* w = b.w.data() + j * r_count;
+          for (size_t r = 0; r < r_count; ++r) s[r] = s[r] + w[r] * x;
+        }
       }
       if (fast_ && b.uniform_tanh) {
         Eigen::Map<Eigen::ArrayXf> v(s, static_cast<Eigen::Index>(r_count));

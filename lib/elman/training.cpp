@@ -154,6 +154,12 @@ void update_contexts(const ElmanNetwork& net, NetState& state, const float* targ
 
 Trainer::Trainer(LearnSpec spec, bool fast) : spec_(std::move(spec)), fast_(fast) {}
 
+Trainer Trainer::reference(LearnSpec spec) {
+  Trainer t(std::move(spec));
+  t.reference_ = true;
+  return t;
+}
+
 void Trainer::prepare(const ElmanNetwork& net, const PatternData& patterns) {
   const size_t n = static_cast<size_t>(net.parameter_count());
   if (g_.size() != n) {
@@ -186,7 +192,7 @@ float Trainer::train_cycle(ElmanNetwork& net, NetState& state, const PatternData
 // Sections 5.3/5.4: per pattern forward, slopes into g_, context update.
 float Trainer::gradient(const ElmanNetwork& net, NetState& state, const PatternData& patterns, bool quickprop,
                         float dmax, float teacher) {
-  if (BatchGradient::applies(net)) {
+  if (!reference_ && BatchGradient::applies(net)) {
     if (!batch_) batch_ = std::make_shared<BatchGradient>(fast_);
     return batch_->run(net, state, patterns, quickprop, dmax, g_);
   }

@@ -114,6 +114,9 @@ class Trainer {
   // fast: JE_Rprop and JE_Quickprop on Elman nets use float approximations
   // and reordered sums (batch_gradient.h; not bit-identical to SNNS).
   explicit Trainer(LearnSpec spec, bool fast = false);
+  // Always the plain per-pattern loop of ELMAN.md (what the batched exact
+  // engine must agree with bit for bit); for checking.
+  static Trainer reference(LearnSpec spec);
 
   // One trainNet(): one cycle over all patterns in file order. Returns SSE.
   float train_cycle(ElmanNetwork& net, NetState& state, const PatternData& patterns);
@@ -135,6 +138,7 @@ class Trainer {
 
   LearnSpec spec_;
   bool fast_;
+  bool reference_ = false;
   bool needs_init_ = true;  // SNNS starts with "network initialised" and "function changed" set
   // Per parameter (bias u -> u, link l -> unit_count + l).
   std::vector<float> g_, s_, delta_, prev_;

@@ -1,0 +1,57 @@
+// The batched exact engine against the plain per-pattern loop: bit for bit,
+// on nets and settings the golden cases do not cover (two hidden layers,
+// mixed functions, a tolerance, enough patterns for the second thread).
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "lib/elman/bignet.h"
+#include "lib/elman/init.h"
+#include "lib/elman/training.h"
+
+namespace {
+
+using namespace elman;
+
+PatternData random_patterns(int count, int inputs, int outputs, long seed) {
+  Drand48 r(seed);
+  PatternData p;
+  p.inputs = inputs;
+  p.outputs = outputs;
+  p.count = count;
+  for (int i = 0; i < count * inputs; ++i) p.input.push_back(static_cast<float>(r.drand48() * 2 - 1));
+  for (int i = 0; i < count * outputs; ++i) p.target.push_back(static_cast<float>(r.drand48()));
+  return p;
+}
+
+void expect_same(const std::string& function, const std::vector<float>& params, int patterns) {
+  BignetOptions o;
+  o.units = {3, 5, 4, 2};
+  o.hidden_act = "Act_TanH";
+  snns::NetworkFile file = make_bignet(o);
+  file.units[3].act_func = "Act_Logistic";  // one hidden unit differs from its layer
+  ElmanNetwork net = ElmanNetwork::from_file(file, "net");
+  NetState state = net.loaded_state();
+  Drand48 random(5);
+  je_weights(net, state, {-0.8f, 0.8f, 0.3f, 1.0f, 0.4f}, random);
+  PatternData data = random_patterns(patterns, 3, 2, 11);
+  ElmanNetwork ref_net = net;
+  NetState ref_state = state;
+  Trainer batch(LearnSpec::from_snns(function, params));
+  Trainer reference = Trainer::reference(LearnSpec::from_snns(function, params));
+  for (int cycle = 1; cycle <= 15; ++cycle) {
+    const float a = batch.train_cycle(net, state, data);
+    const float b = reference.train_cycle(ref_net, ref_state, data);
+    ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << function << " cycle " << cycle << ": " << a << " vs " << b;
+  }
+  EXPECT_EQ(net.weight, ref_net.weight);
+  EXPECT_EQ(net.bias, ref_net.bias);
+  EXPECT_EQ(state.act, ref_state.act);
+  EXPECT_EQ(state.out, ref_state.out);
+}
+
+TEST(BatchEngine, RpropSmallSet) { expect_same("JE_Rprop", {0.05f, 10.0f, 3.0f, 1.0f}, 40); }
+TEST(BatchEngine, RpropThreaded) { expect_same("JE_Rprop", {0.05f, 10.0f, 0.0f, 1.0f}, 1100); }
+TEST(BatchEngine, QuickpropWithTolerance) { expect_same("JE_Quickprop", {0.05f, 1.75f, 0.0001f, 0.1f, 1.0f}, 700); }
+
+}  // namespace
