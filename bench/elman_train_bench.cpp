@@ -4,6 +4,7 @@
 // Usage: elman_train_bench [CASE_DIR] [CYCLES] [exact|fast]
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <string>
 
 #include "lib/cli/io.h"
@@ -19,7 +20,8 @@ std::string default_dir() {
 }
 
 struct Run {
-  double seconds;
+  double seconds;      // wall clock
+  double cpu_seconds;  // all threads of the process; on a busy machine the better measure of work
   float mse;
 };
 
@@ -31,9 +33,11 @@ Run train(const elman::LoadedNet& loaded, const elman::PatternData& patterns, in
   elman::Trainer trainer(elman::LearnSpec::from_snns("JE_Rprop", {0.001f, 0.01f, 5.0f, 0.0f}), fast);
   float sse = 0;
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   for (int c = 0; c < cycles; ++c) sse = trainer.train_cycle(net, state, patterns);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return {seconds, sse / static_cast<float>(patterns.count)};
+  const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  return {seconds, cpu, sse / static_cast<float>(patterns.count)};
 }
 
 }  // namespace
@@ -48,12 +52,12 @@ int main(int argc, char** argv) {
     elman::PatternData patterns = elman::load_patterns(pat_text.text, pat_text.name);
     const double steps = static_cast<double>(patterns.count) * cycles;
     const std::string only = argc > 3 ? argv[3] : "";
-    Run exact = only == "fast" ? Run{1, 1} : train(loaded, patterns, cycles, false);
-    Run fast = only == "exact" ? Run{1, 1} : train(loaded, patterns, cycles, true);
-    std::printf("exact: %.3f s, %.3g pattern-steps/s, final MSE %.9g\n", exact.seconds, steps / exact.seconds,
-                exact.mse);
-    std::printf("fast:  %.3f s, %.3g pattern-steps/s, final MSE %.9g (%+.3f%% vs exact)\n", fast.seconds,
-                steps / fast.seconds, fast.mse, 100.0 * (fast.mse - exact.mse) / exact.mse);
+    Run exact = only == "fast" ? Run{1, 1, 1} : train(loaded, patterns, cycles, false);
+    Run fast = only == "exact" ? Run{1, 1, 1} : train(loaded, patterns, cycles, true);
+    std::printf("exact: %.3f s (cpu %.3f s), %.3g pattern-steps/s, final MSE %.9g\n", exact.seconds,
+                exact.cpu_seconds, steps / exact.seconds, exact.mse);
+    std::printf("fast:  %.3f s (cpu %.3f s), %.3g pattern-steps/s, final MSE %.9g (%+.3f%% vs exact)\n", fast.seconds,
+                fast.cpu_seconds, steps / fast.seconds, fast.mse, 100.0 * (fast.mse - exact.mse) / exact.mse);
     std::printf("SNNS 4.3: 3.35 s; speed-up exact %.1fx, fast %.1fx\n", 3.35 / exact.seconds, 3.35 / fast.seconds);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "elman_train_bench: %s\n", e.what());

@@ -1,5 +1,7 @@
 #include "lib/elman/batch_gradient.h"
 
+#include "lib/elman/exact_tanh.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -36,8 +38,9 @@ std::vector<Block> blocks_of(const ElmanNetwork& net, const std::vector<int>& or
   }
   for (Block& b : blocks) {
     const size_t r_count = b.units.size(), j_count = b.sources.size();
-    b.uniform_tanh = true;
+    b.uniform_tanh = b.all_tanh = true;
     for (int u : b.units) {
+      b.all_tanh = b.all_tanh && net.act_func[u] == ActFunc::TanH;
       b.bias.push_back(net.bias[u]);
       b.uniform_tanh = b.uniform_tanh && net.act_func[u] == ActFunc::TanH && net.out_func[u] == OutFunc::Identity;
     }
@@ -128,6 +131,17 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
           const int u = b.units[r];
           state.act[u] = state.out[u] = s[r];
           deriv_[u * n + p] = 1.0f - s[r] * s[r];
+        }
+        continue;
+      }
+      if (b.all_tanh) {
+        for (size_t r = 0; r < r_count; ++r) s[r] = s[r] + b.bias[r];
+        exact_tanh(s, s, static_cast<int>(r_count));
+        for (size_t r = 0; r < r_count; ++r) {
+          const int u = b.units[r];
+          state.act[u] = s[r];
+          state.out[u] = output(net.out_func[u], s[r]);
+          deriv_[u * n + p] = derivative(ActFunc::TanH, s[r]);
         }
         continue;
       }

@@ -44,6 +44,7 @@ class BatchGradient {
     std::vector<float> bias;
     int lanes = 0;               // 8 or 16: sums in registers, weights padded to lanes
     std::vector<float> padded;   // [position][lane]
+    bool all_tanh = false;      // all Act_TanH: exact mode evaluates them together
     bool uniform_tanh = false;  // all Act_TanH with Out_Identity (fast mode vectorises them)
   };
   bool fast_;
