@@ -152,8 +152,10 @@ void run(const cli::po::variables_map& vm) {
   if (n < 1) throw cli::UsageError("--patterns must be at least 1");
   if (has_test && (split < 1 || split >= n))
     throw cli::UsageError("--split must leave patterns for both -o and --test (1 <= K < N)");
-  if (vm.count("summary") && vm["summary"].as<std::string>() == "-" && output == "-")
-    throw cli::UsageError("-o and --summary cannot both be stdout");
+  int to_stdout = output == "-" ? 1 : 0;
+  for (const char* name : {"test", "summary", "log-trajectory"})
+    if (vm.count(name) && vm[name].as<std::string>() == "-") ++to_stdout;
+  if (to_stdout > 1) throw cli::UsageError("only one of -o, --test, --summary, --log-trajectory can be stdout");
   const double noise = vm["input-noise"].as<double>();
   if (!(noise >= 0)) throw cli::UsageError("--input-noise must not be negative");
 

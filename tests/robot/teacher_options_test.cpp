@@ -45,6 +45,10 @@ TEST(OdeTeacherOptions, BadOptionsExitOneWithOneLine) {
   expect_rejected("--solver euler", "unknown solver");
   expect_rejected("--body-mass 0", "--body-mass");
   expect_rejected("--no-such-option", "no-such-option");
+  const auto r = run(tool_path("ode-teacher") + " --patterns 20 -o - --summary -");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("stdout"), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty());
 }
 
 TEST(OdeTeacherOptions, HelpDocumentsUnitOrderAndScaling) {
