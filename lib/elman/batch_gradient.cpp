@@ -77,6 +77,35 @@ float quickprop_delta_hidden(float deriv, float acc) {
 
 }  // namespace
 
+BatchGradient::~BatchGradient() {
+  if (!worker_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_all();
+  worker_.join();
+}
+
+void BatchGradient::work() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    wake_.wait(lock, [&] { return stop_ || job_.net != nullptr; });
+    if (stop_) return;
+    const Job job = job_;
+    for (int begin = 0; begin < n_; begin += kChunk) {
+      const int end = std::min(n_, begin + kChunk);
+      wake_.wait(lock, [&] { return swept_ >= end; });
+      lock.unlock();
+      finish(*job.net, *job.patterns, job.quickprop, job.dmax, begin, end);
+      lock.lock();
+    }
+    job_ = Job{};
+    finished_ = true;
+    wake_.notify_all();
+  }
+}
+
 bool BatchGradient::applies(const ElmanNetwork& net) {
   for (int c : net.contexts)
     for (int l = net.link_begin[c]; l < net.link_begin[c + 1]; ++l)
@@ -96,6 +125,16 @@ void BatchGradient::build(const ElmanNetwork& net) {
   for (const Block& b : slope_blocks_) longest = std::max(longest, b.sources.size());
   sums_.resize(widest);
   gathered_.resize(longest);
+  // The outputs the slope sums and the output units read, pattern by pattern.
+  std::vector<char> needed(net.unit_count, 0);
+  for (int u : trained_)
+    for (int l = net.link_begin[u]; l < net.link_begin[u + 1]; ++l) needed[net.link_src[l]] = 1;
+  kept_.clear();
+  for (int u = 0; u < net.unit_count; ++u)
+    if (needed[u] && net.kind[u] != Kind::Output) kept_.push_back(u);
+  identity_contexts_ = true;
+  for (int c : net.contexts)
+    identity_contexts_ = identity_contexts_ && net.act_func[c] == ActFunc::Identity && net.out_func[c] == OutFunc::Identity;
 }
 
 void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin,
@@ -153,9 +192,21 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
         deriv_[u * n + p] = derivative(net.act_func[u], a);
       }
     }
-    for (int u = 0; u < net.unit_count; ++u)
-      if (net.kind[u] != Kind::Output) out_t_[u * n + p] = state.out[u];
-    for (int c : net.contexts) update_unit(net, state, c);
+    float* out_t = out_t_.data();
+    const float* out = state.out.data();
+    for (int u : kept_) out_t[u * n + p] = out[u];
+    if (identity_contexts_) {
+      // Act_Identity/Out_Identity contexts: the net input is the new output.
+      float* act = state.act.data();
+      float* outw = state.out.data();
+      for (int c : net.contexts) {
+        float sum = 0.0f;
+        for (int l = net.link_begin[c]; l < net.link_begin[c + 1]; ++l) sum = sum + net.weight[l] * outw[net.link_src[l]];
+        act[c] = outw[c] = sum;
+      }
+    } else {
+      for (int c : net.contexts) update_unit(net, state, c);
+    }
   }
 }
 
@@ -311,29 +362,25 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
   } else {
     // The sweep runs ahead; the second thread takes finished chunks in order,
     // so the error and slope sums still run over the patterns in file order.
-    std::mutex mutex;
-    std::condition_variable ready;
-    int swept = 0;
-    std::thread worker([&] {
-      for (int begin = 0; begin < n_; begin += kChunk) {
-        const int end = std::min(n_, begin + kChunk);
-        {
-          std::unique_lock<std::mutex> lock(mutex);
-          ready.wait(lock, [&] { return swept >= end; });
-        }
-        finish(net, patterns, quickprop, dmax, begin, end);
-      }
-    });
+    if (!worker_.joinable()) worker_ = std::thread([this] { work(); });
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      job_ = Job{&net, &patterns, quickprop, dmax};
+      swept_ = 0;
+      finished_ = false;
+    }
+    wake_.notify_all();
     for (int begin = 0; begin < n_; begin += kChunk) {
       const int end = std::min(n_, begin + kChunk);
       sweep(net, state, patterns, begin, end);
       {
-        std::lock_guard<std::mutex> lock(mutex);
-        swept = end;
+        std::lock_guard<std::mutex> lock(mutex_);
+        swept_ = end;
       }
-      ready.notify_one();
+      wake_.notify_all();
     }
-    worker.join();
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait(lock, [&] { return finished_; });
   }
   for (size_t k = 0; k < net.outputs.size(); ++k) {
     const int o = net.outputs[k];

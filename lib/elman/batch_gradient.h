@@ -11,6 +11,9 @@
 // outputs, errors, error signals and slope sums are computed afterwards,
 // pattern-independent parts vectorised across patterns, and on a second
 // thread that follows the sweep chunk by chunk.
+#include <condition_variable>
+#include <mutex>
+#include <thread>
 #include <vector>
 
 #include "lib/elman/network.h"
@@ -21,6 +24,9 @@ namespace elman {
 class BatchGradient {
  public:
   explicit BatchGradient(bool fast) : fast_(fast) {}
+  ~BatchGradient();
+  BatchGradient(const BatchGradient&) = delete;
+  BatchGradient& operator=(const BatchGradient&) = delete;
 
   // Whether the net has the shape this engine handles (no context reads an output unit).
   static bool applies(const ElmanNetwork& net);
@@ -32,6 +38,7 @@ class BatchGradient {
 
  private:
   void build(const ElmanNetwork& net);
+  void work();  // the second thread: finishes chunks as the sweep publishes them
   void sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin, int end);
   void finish(const ElmanNetwork& net, const PatternData& patterns, bool quickprop, float dmax, int begin, int end);
 
@@ -52,6 +59,8 @@ class BatchGradient {
   std::vector<Block> slope_blocks_;   // hidden and output units, for the slope sums
   std::vector<int> trained_;          // hidden (topological) then outputs
   std::vector<int> trained_index_;    // unit -> index in trained_, or -1
+  std::vector<int> kept_;             // units whose outputs the second phase reads
+  bool identity_contexts_ = false;
 
   int n_ = 0;
   std::vector<float> out_t_;   // [unit][pattern]
@@ -66,6 +75,21 @@ class BatchGradient {
   std::vector<float> chunk_sums_;  // [pattern in chunk]
   std::vector<float> chunk_x_, chunk_d_, chunk_g_;  // fast mode's matrix operands
   float error_ = 0.0f;
+
+  struct Job {
+    const ElmanNetwork* net = nullptr;
+    const PatternData* patterns = nullptr;
+    bool quickprop = false;
+    float dmax = 0.0f;
+  };
+  // A persistent second thread (starting one per cycle costs more than it saves).
+  std::thread worker_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  Job job_;
+  int swept_ = 0;
+  bool finished_ = false;
+  bool stop_ = false;
 };
 
 }  // namespace elman
