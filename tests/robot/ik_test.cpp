@@ -32,14 +32,17 @@ TEST(Ik, AnalyticSolutionHitsTheTargetWithTheKneesTowardTheCentre) {
       const LegIkResult r = analytic_leg_ik(m, leg, target);
       EXPECT_LT(r.sole_error, 1e-9) << leg_name(leg) << " t = " << t;
       const double knee = r.angles[Knee];
-      if (is_front(leg))
+      if (is_front(leg)) {
         EXPECT_LT(knee, 0);
-      else
+      } else {
         EXPECT_GT(knee, 0);
+      }
       const double tilt = r.angles[0] + r.angles[1] + r.angles[2];
       const Range ankle = m.limit(leg, Ankle);
       const bool at_stop = std::abs(r.angles[Ankle] - ankle.lo) < 1e-12 || std::abs(r.angles[Ankle] - ankle.hi) < 1e-12;
-      if (!at_stop) EXPECT_NEAR(tilt, 0, 1e-12) << "paw level";
+      if (!at_stop) {
+        EXPECT_NEAR(tilt, 0, 1e-12) << "paw level";
+      }
     }
 }
 
