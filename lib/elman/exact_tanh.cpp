@@ -10,7 +10,7 @@
 namespace elman {
 namespace {
 
-constexpr int kLanes = 8;
+constexpr int kLanes = 2;  // one SSE2 register of doubles
 
 constexpr double kLog2e = 1.4426950408889634, kLn2Hi = 6.93147180369123816490e-01,
                  kLn2Lo = 1.90821492927058770002e-10, kRound = 6755399441055744.0;  // 1.5 * 2^52
