@@ -174,7 +174,7 @@ int main(int argc, char** argv) {
       ("seed", po::value<long>(), "random seed, as setSeed(S) (default: the clock)")
       ("init-net", po::value<std::string>(), "write the net right after initialisation")
       ("cycles", po::value<int>()->required(), "number of trainNet() cycles")
-      ("fast", "JE_Rprop/JE_Quickprop: batched float gradient, not bit-identical to SNNS")
+      ("fast", "faster, not bit-identical to SNNS (see below)")
       ("output,o", po::value<std::string>(), "write the trained net here ('-' for stdout)")
       ("log", po::value<std::string>(), "per-cycle errors as TSV ('-' for stdout)")
       ("save-every", po::value<int>()->default_value(0), "write the net every K cycles")
@@ -191,9 +191,11 @@ int main(int argc, char** argv) {
       "as %.9g. Result files include inputs and teaching outputs, as saveResult(FILE, 1, PAT, TRUE, TRUE).\n"
       "--res continues from the state the last cycle left, --test-res from the state the final test left,\n"
       "as SNNS's saveResult does.\n"
-      "--fast gives up bit-identity with SNNS: sums are reordered and batched over patterns, activations use\n"
-      "float approximations, so errors and weights differ in the last bits and trajectories drift apart over\n"
-      "many cycles (final errors stay close). JE_BP and JE_BP_Momentum learn online and ignore --fast.\n"};
+      "--fast gives up bit-identity with SNNS: hidden Act_TanH layers use a vectorised float approximation\n"
+      "of tanh and the slope sums are matrix products (reordered sums), so errors and weights differ in the\n"
+      "last bits and trajectories drift apart slowly (final errors stay close). It applies to JE_Rprop and\n"
+      "JE_Quickprop on Elman nets; JE_BP, JE_BP_Momentum (online) and Jordan nets always run exact.\n"
+      "The exact mode is bit-identical to SNNS and already runs batched over a second thread.\n"};
   elman::NumberArguments args(argc, argv, {"learn-params", "init-params"});
   return cli::run_tool(info, args.argc(), args.argv(), options, {}, run);
 }
