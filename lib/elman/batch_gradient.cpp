@@ -47,7 +47,7 @@ std::vector<Block> blocks_of(const ElmanNetwork& net, const std::vector<int>& or
     b.w.resize(r_count * j_count);
     for (size_t r = 0; r < r_count; ++r)
       for (size_t j = 0; j < j_count; ++j) b.w[j * r_count + r] = net.weight[net.link_begin[b.units[r]] + j];
-    b.lanes = r_count <= 8 ? 8 : (r_count <= 16 ? 16 : 0);
+    b.lanes = r_count <= 16 ? static_cast<int>((r_count + 3) / 4 * 4) : 0;
     if (b.lanes) {
       b.padded.assign(static_cast<size_t>(b.lanes) * j_count, 0.0f);
       for (size_t r = 0; r < r_count; ++r)
@@ -151,8 +151,12 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
       const size_t r_count = b.units.size();
       float* s = sums_.data();
       // Side by side, but each unit's sum still runs over its links in memory order.
-      if (b.lanes == 8) {
+      if (b.lanes == 4) {
+        block_sums<4>(b, state.out.data(), s);
+      } else if (b.lanes == 8) {
         block_sums<8>(b, state.out.data(), s);
+      } else if (b.lanes == 12) {
+        block_sums<12>(b, state.out.data(), s);
       } else if (b.lanes == 16) {
         block_sums<16>(b, state.out.data(), s);
       } else {

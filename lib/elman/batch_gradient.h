@@ -49,7 +49,7 @@ class BatchGradient {
     std::vector<int> sources;  // memory order, shared
     std::vector<float> w;      // [position][unit in block]
     std::vector<float> bias;
-    int lanes = 0;               // 8 or 16: sums in registers, weights padded to lanes
+    int lanes = 0;               // 4, 8, 12 or 16: sums in registers, weights padded to lanes
     std::vector<float> padded;   // [position][lane]
     bool all_tanh = false;      // all Act_TanH: exact mode evaluates them together
     bool uniform_tanh = false;  // all Act_TanH with Out_Identity (fast mode vectorises them)
