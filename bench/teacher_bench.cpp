@@ -1,7 +1,9 @@
 // Real-time factor of the teacher walk (1 s settle + 300 s gait by default)
 // for the default configuration and faster ones, with the gait change
 // (distance against the default) that each costs. Also the IK alone.
-//   teacher_bench [--seconds S] [--repeat R]
+//   teacher_bench [--seconds S] [--repeat R] [--only TEXT]
+// (--only runs the configurations whose name contains TEXT, and the default
+// first as the reference.)
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -67,9 +69,11 @@ double ik_seconds(IkMethod method, long steps) {
 int main(int argc, char** argv) {
   double seconds = 300;
   int repeat = 1;
+  std::string only;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--seconds")) seconds = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--repeat")) repeat = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--only")) only = argv[i + 1];
   }
   const long steps = static_cast<long>(seconds / 0.05 + 0.5);
   const std::vector<Config> configs = {
@@ -86,6 +90,7 @@ int main(int argc, char** argv) {
   double reference = 0;
   for (const Config& c : configs)
     for (int r = 0; r < repeat; ++r) {
+      if (&c != &configs[0] && std::string(c.name).find(only) == std::string::npos) continue;
       double cpu = 0;
       const WalkSummary s = walk(c, steps, cpu);
       if (&c == &configs[0] && r == 0) reference = s.distance;
