@@ -115,6 +115,7 @@ bool BatchGradient::applies(const ElmanNetwork& net) {
 
 void BatchGradient::build(const ElmanNetwork& net) {
   hidden_blocks_ = blocks_of<Block>(net, net.hidden);
+  if (fast_) split_inputs(net);
   trained_ = net.hidden;
   trained_.insert(trained_.end(), net.outputs.begin(), net.outputs.end());
   slope_blocks_ = blocks_of<Block>(net, trained_);
@@ -135,6 +136,41 @@ void BatchGradient::build(const ElmanNetwork& net) {
   identity_contexts_ = true;
   for (int c : net.contexts)
     identity_contexts_ = identity_contexts_ && net.act_func[c] == ActFunc::Identity && net.out_func[c] == OutFunc::Identity;
+}
+
+// Fast mode: the input units' part of each hidden sum depends on the
+// pattern only, so it becomes one matrix product before the sweep, and the
+// sweep keeps only the other sources.
+void BatchGradient::split_inputs(const ElmanNetwork& net) {
+  std::vector<int> input_index(net.unit_count, -1);
+  for (size_t k = 0; k < net.inputs.size(); ++k) input_index[net.inputs[k]] = static_cast<int>(k);
+  for (Block& b : hidden_blocks_) {
+    const size_t r_count = b.units.size();
+    Block rest;
+    rest.units = b.units;
+    rest.bias = b.bias;
+    rest.all_tanh = b.all_tanh;
+    rest.uniform_tanh = b.uniform_tanh;
+    std::vector<float> w_static;
+    for (size_t j = 0; j < b.sources.size(); ++j) {
+      const bool is_input = input_index[b.sources[j]] >= 0;
+      if (is_input) b.static_inputs.push_back(input_index[b.sources[j]]);
+      else rest.sources.push_back(b.sources[j]);
+      std::vector<float>& to = is_input ? w_static : rest.w;
+      to.insert(to.end(), b.w.begin() + static_cast<long>(j * r_count), b.w.begin() + static_cast<long>((j + 1) * r_count));
+    }
+    rest.static_inputs = b.static_inputs;
+    // [position][unit] is a column-major units × positions matrix.
+    rest.w_static = Eigen::Map<const Eigen::MatrixXf>(w_static.data(), static_cast<Eigen::Index>(r_count),
+                                                      static_cast<Eigen::Index>(rest.static_inputs.size()));
+    rest.lanes = r_count <= 16 ? static_cast<int>((r_count + 3) / 4 * 4) : 0;
+    if (rest.lanes) {
+      rest.padded.assign(static_cast<size_t>(rest.lanes) * rest.sources.size(), 0.0f);
+      for (size_t j = 0; j < rest.sources.size(); ++j)
+        for (size_t r = 0; r < r_count; ++r) rest.padded[j * rest.lanes + r] = rest.w[j * r_count + r];
+    }
+    b = std::move(rest);
+  }
 }
 
 void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin,
@@ -166,6 +202,10 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
           const float* w = b.w.data() + j * r_count;
           for (size_t r = 0; r < r_count; ++r) s[r] = s[r] + w[r] * x;
         }
+      }
+      if (fast_ && !b.static_inputs.empty()) {
+        const float* pre = b.pre.data() + static_cast<size_t>(p) * r_count;
+        for (size_t r = 0; r < r_count; ++r) s[r] += pre[r];
       }
       if (fast_ && b.uniform_tanh) {
         Eigen::Map<Eigen::ArrayXf> v(s, static_cast<Eigen::Index>(r_count));
@@ -341,6 +381,11 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
                               float dmax, std::vector<float>& g) {
   build(net);
   n_ = patterns.count;
+  if (fast_) {
+    Eigen::Map<const Eigen::MatrixXf> x(patterns.input.data(), patterns.inputs, patterns.count);
+    for (Block& b : hidden_blocks_)
+      if (!b.static_inputs.empty()) b.pre.noalias() = b.w_static * x(b.static_inputs, Eigen::all);
+  }
   const size_t n = static_cast<size_t>(n_), units = static_cast<size_t>(net.unit_count);
   out_t_.resize(units * n);
   deriv_.resize(units * n);

@@ -11,6 +11,7 @@
 // outputs, errors, error signals and slope sums are computed afterwards,
 // pattern-independent parts vectorised across patterns, and on a second
 // thread that follows the sweep chunk by chunk.
+#include <Eigen/Dense>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
@@ -38,6 +39,7 @@ class BatchGradient {
 
  private:
   void build(const ElmanNetwork& net);
+  void split_inputs(const ElmanNetwork& net);
   void work();  // the second thread: finishes chunks as the sweep publishes them
   void sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin, int end);
   void finish(const ElmanNetwork& net, const PatternData& patterns, bool quickprop, float dmax, int begin, int end);
@@ -51,6 +53,10 @@ class BatchGradient {
     std::vector<float> bias;
     int lanes = 0;               // 4, 8, 12 or 16: sums in registers, weights padded to lanes
     std::vector<float> padded;   // [position][lane]
+    // Fast mode: input sources taken out of `sources`, precomputed for all patterns.
+    std::vector<int> static_inputs;
+    Eigen::MatrixXf w_static;    // units × static inputs
+    Eigen::MatrixXf pre;         // units × patterns
     bool all_tanh = false;      // all Act_TanH: exact mode evaluates them together
     bool uniform_tanh = false;  // all Act_TanH with Out_Identity (fast mode vectorises them)
   };

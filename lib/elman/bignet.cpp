@@ -28,8 +28,13 @@ class Builder {
     }
     return layer;
   }
+  // Creation order; finish() turns it into memory order.
+  void link(int src, int target) { file.units[target].links.push_back({src + 1, 0.0f}); }
   // The kernel puts each new link at the front of its target's list.
-  void link(int src, int target) { file.units[target].links.insert(file.units[target].links.begin(), {src + 1, 0.0f}); }
+  snns::NetworkFile finish() {
+    for (snns::Unit& u : file.units) std::reverse(u.links.begin(), u.links.end());
+    return file;
+  }
   void full(const Layer& s, const Layer& t) {
     for (int b = 0; b < t.size; ++b)
       for (int a = 0; a < s.size; ++a) link(s.first + a, t.first + b);
@@ -95,7 +100,7 @@ snns::NetworkFile make_bignet(const BignetOptions& o) {
     b.place(con, 3 + ci, 1 + std::max(rows(o.units[0], ci), rows(o.units[1], ch)), co);
     b.place(hid, 5 + ci + co, 1, ch);
     b.place(out, 9 + ci + ch + co, 1, co);
-    return b.file;
+    return b.finish();
   }
 
   const int contexts = hidden_layers + (o.output_context ? 1 : 0);
@@ -122,7 +127,7 @@ snns::NetworkFile make_bignet(const BignetOptions& o) {
   for (int k = 0; k < layers; ++k) tallest = std::max(tallest, o.units[k] / columns[k]);
   for (int k = 0; k < layers; ++k) b.place(forward[k], x[k], 1, columns[k]);
   for (int k = 1; k <= contexts; ++k) b.place(context[k], x[k] - columns[k] - 2, 2 + tallest, columns[k]);
-  return b.file;
+  return b.finish();
 }
 
 }  // namespace elman
