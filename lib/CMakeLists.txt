@@ -17,3 +17,8 @@ target_link_libraries(elman PUBLIC snns_formats Eigen3::Eigen Threads::Threads)
 # The quadruped: robot description, ODE simulation, gait, IK, controllers.
 add_project_library(robot)
 target_link_libraries(robot PUBLIC PkgConfig::ODE Eigen3::Eigen Boost::boost Threads::Threads)
+
+# Closed-loop gait control: the trained net as a controller, the shared walk
+# options, trials with disturbances, phase-aligned comparison, trajectories.
+add_project_library(control)
+target_link_libraries(control PUBLIC robot elman cli)

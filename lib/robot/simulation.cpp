@@ -62,6 +62,9 @@ constexpr int kMaxContactPoints = 64;
 struct Simulation::Ode {
   OdeLibrary library;  // first member: released last
   dWorldID world = nullptr;
+  // A threading implementation of the world's own: the process-wide default
+  // one is not safe when worlds step in several threads at once.
+  dThreadingImplementationID threading = nullptr;
   dSpaceID robot_space = nullptr;
   dSpaceID floor_space = nullptr;
   dJointGroupID contacts = nullptr;
@@ -75,7 +78,11 @@ struct Simulation::Ode {
     if (contacts) dJointGroupDestroy(contacts);
     if (robot_space) dSpaceDestroy(robot_space);  // destroys its geoms
     if (floor_space) dSpaceDestroy(floor_space);
-    if (world) dWorldDestroy(world);  // destroys bodies and joints
+    if (world) {
+      dWorldSetStepThreadingImplementation(world, nullptr, nullptr);
+      dWorldDestroy(world);  // destroys bodies and joints
+    }
+    if (threading) dThreadingFreeImplementation(threading);
   }
 };
 
@@ -107,6 +114,8 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
   // earlier runs in the process.
   dRandSetSeed(0);
   o.world = dWorldCreate();
+  o.threading = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(o.world, dThreadingImplementationGetFunctions(o.threading), o.threading);
   dWorldSetGravity(o.world, 0, -model.gravity, 0);
   dWorldSetERP(o.world, c.world_erp);
   dWorldSetCFM(o.world, c.world_cfm);

@@ -1,0 +1,123 @@
+#include "lib/control/trials.h"
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <random>
+#include <stdexcept>
+#include <thread>
+
+#include "lib/control/net_controller.h"
+#include "lib/control/trajectory.h"
+#include "lib/robot/teacher.h"
+
+namespace control {
+namespace {
+
+// A push time drawn from the trial's seed, in the middle half of the walk so
+// that the gait is established and there is time left to fall.
+double drawn_push_time(std::uint64_t seed, double duration) {
+  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
+  const double u = (rng() >> 11) * 0x1.0p-53;
+  return duration * (0.25 + 0.5 * u);
+}
+
+TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, const TrialSpec& spec,
+                    const TrialOptions& options, const std::vector<robot::Angles>& cycle) {
+  TrialResult result;
+  result.spec = spec;
+  robot::RunOptions run = setup.run;
+  run.simulation.rough.seed = spec.seed;
+  if (setup.push_impulse) {
+    const double duration = run.control_steps * run.control_step;
+    result.push_time = setup.push_time ? *setup.push_time : drawn_push_time(spec.seed, duration);
+    run.simulation.push.time = result.push_time;
+    run.simulation.push.impulse = *setup.push_impulse;
+  }
+  robot::Teacher teacher(setup.model, setup.teacher);
+  run.start_pose = teacher.start_pose();
+  TrajectoryRecorder recorder(options.record);
+  if (spec.kind == ControllerKind::Ellipse) {
+    result.controller = "ellipse";
+    result.summary = robot::run_walk(setup.model, run, teacher, &recorder);
+  } else {
+    const GaitNet& gait_net = nets.at(spec.net);
+    result.controller = gait_net.name;
+    const robot::PatternScaling scaling(setup.model, setup.margin);
+    NetControllerOptions net_options;
+    net_options.context_init = options.context_init;
+    net_options.sensor_noise_deg = options.sensor_noise_deg;
+    net_options.noise_seed = spec.seed;
+    NetController controller(gait_net.net, setup.model, scaling, net_options);
+    result.summary = robot::run_walk(setup.model, run, controller, &recorder);
+  }
+  result.phase_rms = phase_aligned_rms(cycle, recorder.targets());
+  if (options.record) result.trajectory = recorder.text();
+  return result;
+}
+
+}  // namespace
+
+std::vector<robot::Angles> teacher_cycle(const WalkSetup& setup) {
+  robot::Teacher teacher(setup.model, setup.teacher);
+  const long steps = std::lround(setup.teacher.gait.period / setup.run.control_step);
+  std::vector<robot::Angles> cycle;
+  for (long k = 0; k < steps; ++k) cycle.push_back(teacher.targets_at(k * setup.run.control_step));
+  return cycle;
+}
+
+std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<GaitNet>& nets,
+                                    const std::vector<TrialSpec>& specs, const TrialOptions& options) {
+  const std::vector<robot::Angles> cycle = teacher_cycle(setup);
+  std::vector<TrialResult> results(specs.size());
+  std::vector<std::exception_ptr> errors(specs.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t i = next++; i < specs.size(); i = next++) {
+      try {
+        results[i] = run_one(setup, nets, specs[i], options, cycle);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads) : std::thread::hardware_concurrency();
+  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(specs.size())));
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    if (!errors[i]) continue;
+    const std::string who = specs[i].kind == ControllerKind::Ellipse ? "ellipse" : nets.at(specs[i].net).name;
+    try {
+      std::rethrow_exception(errors[i]);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(who + ", trial " + std::to_string(specs[i].trial + 1) + " (seed " +
+                               std::to_string(specs[i].seed) + "): " + e.what());
+    }
+  }
+  return results;
+}
+
+std::string trials_tsv_header() {
+  std::string header = robot::summary_tsv_header();
+  header.pop_back();  // its newline
+  return header + "\tcontroller\ttrial\tseed\tpush_time_s\tphase_rms_hip_deg\tphase_rms_knee_deg\t"
+                  "phase_rms_ankle_deg\tphase_rms_all_deg\n";
+}
+
+std::string trials_tsv_row(const TrialResult& r) {
+  std::string row = robot::summary_tsv_row(r.summary);
+  row.pop_back();
+  char tail[512];
+  char push[32] = "NA";
+  if (r.push_time >= 0) std::snprintf(push, sizeof push, "%.3f", r.push_time);
+  std::snprintf(tail, sizeof tail, "\t%s\t%d\t%llu\t%s\t%.3f\t%.3f\t%.3f\t%.3f\n", r.controller.c_str(),
+                r.spec.trial + 1, static_cast<unsigned long long>(r.spec.seed), push, r.phase_rms.joint_deg[0],
+                r.phase_rms.joint_deg[1], r.phase_rms.joint_deg[2], r.phase_rms.all_deg);
+  return row + tail;
+}
+
+}  // namespace control

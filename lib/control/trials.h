@@ -1,0 +1,60 @@
+#pragma once
+// Closed-loop walks of the teacher (ellipse) or of trained nets, as
+// independent seeded trials run on all cores, with the measurements the
+// runner reports.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "lib/control/phase_alignment.h"
+#include "lib/control/walk_setup.h"
+#include "lib/elman/network.h"
+#include "lib/robot/walk_metrics.h"
+
+namespace control {
+
+enum class ControllerKind { Net, Ellipse };
+
+struct GaitNet {
+  std::string name;  // file name, for tables and messages
+  elman::ElmanNetwork net;
+};
+
+struct TrialSpec {
+  ControllerKind kind = ControllerKind::Ellipse;
+  int net = -1;    // index into the nets, for ControllerKind::Net
+  int trial = 0;   // 0-based trial number
+  std::uint64_t seed = 1;  // rough floor, push time and sensor noise of this trial
+};
+
+struct TrialOptions {
+  std::optional<float> context_init;  // nullopt: the net file's activations
+  double sensor_noise_deg = 0;        // on the angles the net sees (the teacher is open loop)
+  bool record = false;                // keep the full trajectory text
+  int threads = 0;                    // 0: one per core
+};
+
+struct TrialResult {
+  TrialSpec spec;
+  std::string controller;  // "ellipse" or the net's name
+  robot::WalkSummary summary;
+  PhaseRms phase_rms;    // net against the teacher's cycle, by gait phase
+  double push_time = -1; // gait time of the push, < 0 = none
+  std::string trajectory;  // with TrialOptions::record
+};
+
+// Runs every trial. Throws std::runtime_error naming the trial when one fails
+// (diverging simulation, non-finite net outputs) after all have stopped.
+std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<GaitNet>& nets,
+                                    const std::vector<TrialSpec>& specs, const TrialOptions& options);
+
+// The teacher's targets over one gait period, one per control step.
+std::vector<robot::Angles> teacher_cycle(const WalkSetup& setup);
+
+// TSV: the columns of ode-teacher --summary, then controller, trial, seed,
+// push time and the phase-aligned RMS.
+std::string trials_tsv_header();
+std::string trials_tsv_row(const TrialResult& result);
+
+}  // namespace control

@@ -1,0 +1,214 @@
+// ode-runner: walks the simulated quadruped closed loop with a trained Elman
+// net (or the teacher, for comparison) and measures the walk.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "lib/cli/io.h"
+#include "lib/cli/tool.h"
+#include "lib/control/net_controller.h"
+#include "lib/control/trials.h"
+#include "lib/control/walk_setup.h"
+#include "lib/elman/files.h"
+
+namespace {
+
+namespace po = cli::po;
+using control::ControllerKind;
+
+const char* const kDetails =
+    "The net controller: every control step it builds the 16 inputs exactly as\n"
+    "ode-teacher writes them (the 12 measured angles FL, FR, RL, RR x hip, knee,\n"
+    "ankle, scaled from [lo - m R, hi + m R] to [-1, 1], then the 4 bumpers, -1\n"
+    "swing / +1 contact), runs one JE_Order step of the net (contexts carry over),\n"
+    "maps the 12 outputs back to angles, clamps them to the joint limits and\n"
+    "holds them as motor targets for the control step. --margin must be the one\n"
+    "the training patterns were made with.\n"
+    "A trial \"walks\" when it does not fall and covers at least 90% of the\n"
+    "teacher's distance under the same options (the teacher is run once for\n"
+    "that reference whenever nets are walked). Trials use seeds S..S+N-1.\n"
+    "--summary: TSV, one row per trial: the columns of ode-teacher --summary,\n"
+    "then controller, trial, seed, push_time_s and phase_rms_*_deg (the net's\n"
+    "targets against the teacher's, each gait period compared at its best phase).\n"
+    "--record: TSV per control step, documented in lib/control/trajectory.h:\n"
+    "t_s, body x/y/z and roll/pitch/yaw, each link's centre and quaternion,\n"
+    "measured and target angles (deg), bumpers.\n";
+
+struct NetFile {
+  std::string path;
+  std::string text;
+};
+
+struct Row {
+  std::string controller;
+  int trials = 0, falls = 0, walks = 0;
+  double distance_sum = 0, min_distance = 1e300, max_distance = -1e300;
+  double rms_sum = 0, period_sum = 0;
+};
+
+void print_table(const std::vector<Row>& rows, double reference, std::ostream& out) {
+  char line[512];
+  std::snprintf(line, sizeof line, "%-28s %6s %6s %6s %10s %10s %10s %8s %9s\n", "controller", "trials", "falls",
+                "walks", "mean_m", "min_m", "max_m", "period_s", "phase_rms");
+  out << line;
+  for (const Row& r : rows) {
+    std::snprintf(line, sizeof line, "%-28s %6d %6d %6d %10.3f %10.3f %10.3f %8.3f %9.2f\n", r.controller.c_str(),
+                  r.trials, r.falls, r.walks, r.distance_sum / r.trials, r.min_distance, r.max_distance,
+                  r.period_sum / r.trials, r.rms_sum / r.trials);
+    out << line;
+  }
+  if (reference > 0) {
+    std::snprintf(line, sizeof line, "teacher reference distance %.3f m (walks = no fall and >= 90%% of it)\n",
+                  reference);
+    out << line;
+  }
+}
+
+void run(const po::variables_map& vm) {
+  control::WalkSetup setup = control::walk_setup(vm);
+  const double duration = vm["duration"].as<double>();
+  if (!(duration > 0)) throw cli::UsageError("--duration must be positive");
+  setup.run.control_steps = std::lround(duration / setup.run.control_step);
+  const int trials = vm["trials"].as<int>();
+  if (trials < 1) throw cli::UsageError("--trials must be at least 1");
+
+  std::vector<NetFile> net_files;
+  if (vm.count("net"))
+    for (const std::string& path : vm["net"].as<std::vector<std::string>>()) {
+      cli::InputText input = cli::read_input(path);
+      net_files.push_back({input.name, std::move(input.text)});
+    }
+  std::string kind_name = vm.count("controller") ? vm["controller"].as<std::string>()
+                                                 : (net_files.empty() ? "ellipse" : "net");
+  if (kind_name != "net" && kind_name != "ellipse")
+    throw cli::UsageError("--controller must be net or ellipse (near \"" + kind_name + "\")");
+  const ControllerKind kind = kind_name == "net" ? ControllerKind::Net : ControllerKind::Ellipse;
+  if (kind == ControllerKind::Net && net_files.empty()) throw cli::UsageError("--controller net needs --net FILE");
+  if (kind == ControllerKind::Ellipse && !net_files.empty())
+    throw cli::UsageError("--net is for --controller net");
+  if (vm.count("best") && kind != ControllerKind::Net) throw cli::UsageError("--best needs --net files");
+
+  control::TrialOptions options;
+  const std::string context = vm["context-init"].as<std::string>();
+  if (context != "file") {
+    std::size_t used = 0;
+    float value = 0;
+    try {
+      value = std::stof(context, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != context.size() || !std::isfinite(value))
+      throw cli::UsageError("--context-init must be 'file' or a number (near \"" + context + "\")");
+    options.context_init = value;
+  }
+  options.sensor_noise_deg = vm["sensor-noise"].as<double>();
+  if (!(options.sensor_noise_deg >= 0)) throw cli::UsageError("--sensor-noise must not be negative");
+  options.threads = vm["threads"].as<int>();
+
+  std::vector<control::GaitNet> nets;
+  for (const NetFile& f : net_files) {
+    elman::LoadedNet loaded = elman::load_net(f.text, f.path);
+    control::check_gait_net(loaded.net, f.path);
+    nets.push_back({f.path, std::move(loaded.net)});
+  }
+
+  std::vector<control::TrialSpec> specs;
+  const int controllers = kind == ControllerKind::Net ? static_cast<int>(nets.size()) : 1;
+  for (int c = 0; c < controllers; ++c)
+    for (int t = 0; t < trials; ++t) specs.push_back({kind, kind == ControllerKind::Net ? c : -1, t, setup.seed + t});
+  options.record = vm.count("record") > 0;
+  if (options.record && specs.size() != 1) throw cli::UsageError("--record needs a single walk (one controller, one trial)");
+  // The teacher's distance under the same options (first seed), the yardstick of "walks".
+  const bool with_reference = kind == ControllerKind::Net;
+  if (with_reference) specs.push_back({ControllerKind::Ellipse, -1, 0, setup.seed});
+
+  std::vector<control::TrialResult> results = control::run_trials(setup, nets, specs, options);
+  double reference = 0;
+  if (with_reference) {
+    reference = results.back().summary.distance;
+    results.pop_back();
+  }
+
+  std::vector<Row> rows;
+  std::map<std::string, std::size_t> row_of;
+  for (const control::TrialResult& r : results) {
+    auto [it, fresh] = row_of.emplace(r.controller + "#" + std::to_string(r.spec.net), rows.size());
+    if (fresh) rows.push_back({r.controller});
+    Row& row = rows[it->second];
+    const bool walks = !r.summary.fell && (reference <= 0 || r.summary.distance >= 0.9 * reference);
+    ++row.trials;
+    row.falls += r.summary.fell;
+    row.walks += walks;
+    row.distance_sum += r.summary.distance;
+    row.min_distance = std::min(row.min_distance, r.summary.distance);
+    row.max_distance = std::max(row.max_distance, r.summary.distance);
+    row.rms_sum += r.phase_rms.all_deg;
+    row.period_sum += r.summary.gait_period;
+  }
+  if (results.size() == 1) {
+    const control::TrialResult& r = results.front();
+    std::cerr << r.controller << ":\n" << robot::summary_text(r.summary);
+    if (r.spec.kind == ControllerKind::Net) {
+      std::fprintf(stderr, "phase-aligned RMS against the teacher: hip %.2f, knee %.2f, ankle %.2f deg\n",
+                   r.phase_rms.joint_deg[0], r.phase_rms.joint_deg[1], r.phase_rms.joint_deg[2]);
+      std::fprintf(stderr, "%s (teacher %.3f m)\n", rows.front().walks ? "walks" : "does not walk", reference);
+    }
+  } else {
+    print_table(rows, reference, std::cerr);
+  }
+
+  if (vm.count("summary")) {
+    std::string tsv = control::trials_tsv_header();
+    for (const control::TrialResult& r : results) tsv += control::trials_tsv_row(r);
+    cli::write_output(vm["summary"].as<std::string>(), tsv);
+  }
+  if (options.record) cli::write_output(vm["record"].as<std::string>(), results.front().trajectory);
+  if (vm.count("best")) {
+    // The net whose trials all stay up and that walks farthest on average.
+    int best = -1;
+    double best_distance = -1e300;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (rows[i].falls == 0 && rows[i].distance_sum / rows[i].trials > best_distance) {
+        best = static_cast<int>(i);
+        best_distance = rows[i].distance_sum / rows[i].trials;
+      }
+    if (best < 0) throw std::runtime_error("--best: every net fell; nothing written");
+    std::fprintf(stderr, "best: %s (%.3f m)\n", net_files[best].path.c_str(), best_distance);
+    cli::write_output(vm["best"].as<std::string>(), net_files[best].text);
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  po::options_description options("Options");
+  // clang-format off
+  options.add_options()
+    ("net", po::value<std::vector<std::string>>(), "trained Elman net (.net, - = stdin); repeat to compare several")
+    ("controller", po::value<std::string>(), "net or ellipse (default: net when --net is given)")
+    ("duration", po::value<double>()->default_value(300), "gait seconds per walk (after settling)")
+    ("trials", po::value<int>()->default_value(1), "walks per controller, seeds S..S+N-1")
+    ("context-init", po::value<std::string>()->default_value("file"),
+     "context units start from the net file's activations ('file', as SNNS) or from VALUE (the paper's 0.2)")
+    ("sensor-noise", po::value<double>()->default_value(0), "Gaussian SD (deg) on the angles the net sees")
+    ("summary", po::value<std::string>(), "TSV, one row per trial (- = stdout)")
+    ("record", po::value<std::string>(), "full trajectory TSV of the walk (one walk only)")
+    ("best", po::value<std::string>(), "write the net that walks farthest without falling here")
+    ("threads", po::value<int>()->default_value(0), "parallel walks (0 = one per core)");
+  // clang-format on
+  control::add_walk_options(options);
+  po::positional_options_description positional;
+  positional.add("net", -1);
+  const cli::ToolInfo info{"ode-runner", "ode-runner [--net FILE|-]... [options]",
+                           "Walks the simulated quadruped (ODE) closed loop with trained Elman nets, or with\n"
+                           "the half-ellipse teacher (--controller ellipse), under optional disturbances,\n"
+                           "and measures the walks: distance, drift, heading, roll/pitch, falls, tracking,\n"
+                           "bumper duty, gait period, and the net's phase-aligned difference from the teacher.",
+                           kDetails};
+  return cli::run_tool(info, argc, argv, options, positional, run);
+}
