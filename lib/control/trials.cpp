@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <random>
 #include <stdexcept>
 #include <thread>
 
@@ -15,26 +14,13 @@
 namespace control {
 namespace {
 
-// A push time drawn from the trial's seed, in the middle half of the walk so
-// that the gait is established and there is time left to fall.
-double drawn_push_time(std::uint64_t seed, double duration) {
-  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
-  const double u = (rng() >> 11) * 0x1.0p-53;
-  return duration * (0.25 + 0.5 * u);
-}
-
 TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, const TrialSpec& spec,
                     const TrialOptions& options, const std::vector<robot::Angles>& cycle) {
   TrialResult result;
   result.spec = spec;
   robot::RunOptions run = setup.run;
   run.simulation.rough.seed = spec.seed;
-  if (setup.push_impulse) {
-    const double duration = run.control_steps * run.control_step;
-    result.push_time = setup.push_time ? *setup.push_time : drawn_push_time(spec.seed, duration);
-    run.simulation.push.time = result.push_time;
-    run.simulation.push.impulse = *setup.push_impulse;
-  }
+  result.push_time = configure_push(setup, spec.seed, run);
   robot::Teacher teacher(setup.model, setup.teacher);
   run.start_pose = teacher.start_pose();
   TrajectoryRecorder recorder(options.record);

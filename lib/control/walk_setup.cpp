@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -45,6 +46,21 @@ std::array<double, robot::kLegs> parse_phases(const std::string& text) {
 }
 
 }  // namespace
+
+double configure_push(const WalkSetup& setup, std::uint64_t seed, robot::RunOptions& run) {
+  if (!setup.push_impulse) return -1;
+  double time = 0;
+  if (setup.push_time) {
+    time = *setup.push_time;
+  } else {
+    std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
+    const double u = (rng() >> 11) * 0x1.0p-53;
+    time = run.control_steps * run.control_step * (0.25 + 0.5 * u);
+  }
+  run.simulation.push.time = time;
+  run.simulation.push.impulse = *setup.push_impulse;
+  return time;
+}
 
 void parse_push(const std::string& text, WalkSetup& setup) {
   const std::size_t at = text.find('@');
@@ -107,8 +123,6 @@ WalkSetup walk_setup(const po::variables_map& vm) {
   model.hip_z = vm["hip-z"].as<double>() / 100;
   if (!(model.body_mass > 0)) throw cli::UsageError("--body-mass must be positive");
   if (!(model.hip_z > 0 && model.hip_z < 1)) throw cli::UsageError("--hip-z must be in (0, 100) cm");
-  if (!(model.contact.friction >= 0)) throw cli::UsageError("--friction must not be negative");
-  if (model.contact.max_points < 1) throw cli::UsageError("--contacts must be at least 1");
 
   robot::GaitOptions& g = setup.teacher.gait;
   g.phases = robot::gait_phases(vm["gait"].as<std::string>());
@@ -130,10 +144,7 @@ WalkSetup walk_setup(const po::variables_map& vm) {
   s.quick_step_iterations = vm["quick-iterations"].as<int>();
   s.payload = vm["payload"].as<double>();
   s.motor_scale = vm["motor-scale"].as<double>();
-  if (!(s.payload >= 0)) throw cli::UsageError("--payload must not be negative");
-  if (!(s.motor_scale >= 0)) throw cli::UsageError("--motor-scale must not be negative");
   s.rough.max_height = vm["floor-roughness"].as<double>();
-  if (!(s.rough.max_height >= 0)) throw cli::UsageError("--floor-roughness must not be negative");
   s.rough.boxes = vm["rough-boxes"].as<int>();
   setup.seed = vm["seed"].as<std::uint64_t>();
   s.rough.seed = setup.seed;

@@ -30,6 +30,11 @@ void add_walk_options(cli::po::options_description& options);
 // and std::invalid_argument (from the library) for an impossible gait.
 WalkSetup walk_setup(const cli::po::variables_map& vm);
 
+// Puts the push of --push into `run` for a trial with `seed`: at the given
+// time, or at one drawn from the seed in the middle half of the walk (the gait
+// established, time left to fall). Returns the push time, < 0 for none.
+double configure_push(const WalkSetup& setup, std::uint64_t seed, robot::RunOptions& run);
+
 // "IMPULSE[@TIME]" (N·s, s); throws cli::UsageError.
 void parse_push(const std::string& text, WalkSetup& setup);
 

@@ -2,6 +2,8 @@
 // The closed loop shared by every controller: settle holding the start pose,
 // then N control steps, each: observe, ask the controller, hold its targets
 // (Eq. 5 motor law every physics step) for the control step.
+#include <vector>
+
 #include "lib/robot/controller.h"
 #include "lib/robot/joint_controller.h"
 #include "lib/robot/simulation.h"
@@ -30,6 +32,21 @@ class WalkObserver {
                             const Simulation& /*sim*/) {}
   // After every physics step, settling included.
   virtual void physics_step(const Simulation& /*sim*/, const Angles& /*targets*/) {}
+};
+
+// Several observers of one walk, called in order.
+class ObserverList : public WalkObserver {
+ public:
+  explicit ObserverList(std::vector<WalkObserver*> observers) : observers_(std::move(observers)) {}
+  void control_step(const Observation& observation, const Angles& targets, const Simulation& sim) override {
+    for (WalkObserver* o : observers_) o->control_step(observation, targets, sim);
+  }
+  void physics_step(const Simulation& sim, const Angles& targets) override {
+    for (WalkObserver* o : observers_) o->physics_step(sim, targets);
+  }
+
+ private:
+  std::vector<WalkObserver*> observers_;
 };
 
 // Throws std::invalid_argument for bad options and SimulationError when the
