@@ -63,6 +63,7 @@ void run(const po::variables_map& vm) {
                              " (JE_Weights is)");
   if (vm.count("init-params") && !vm.count("init-func")) throw cli::UsageError("--init-params needs --init-func");
   if (vm.count("init-net") && !vm.count("init-func")) throw cli::UsageError("--init-net needs --init-func");
+  if (vm.count("seed") && !vm.count("init-func")) throw cli::UsageError("--seed needs --init-func");
 
   // Everything is read and checked before anything is written.
   LearnSpec spec = LearnSpec::from_snns(learn_name, learn_params);
