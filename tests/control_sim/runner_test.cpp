@@ -1,0 +1,95 @@
+// ode-runner closed loop: the ellipse controller walks exactly as the teacher
+// does, trials are reproducible per seed and independent of threading, and
+// bad nets are refused with one line.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include "lib/control/trials.h"
+#include "support/test_support.h"
+
+namespace {
+
+using test_support::run;
+using test_support::tool_path;
+
+// The value of `column` in the first data row of a TSV text.
+std::string tsv_value(const std::string& tsv, const std::string& column) {
+  std::istringstream in(tsv);
+  std::string header, row, cell;
+  std::getline(in, header);
+  std::getline(in, row);
+  std::istringstream h(header), r(row);
+  while (std::getline(h, cell, '\t')) {
+    std::string value;
+    std::getline(r, value, '\t');
+    if (cell == column) return value;
+  }
+  return "missing " + column;
+}
+
+control::WalkSetup short_setup(double seconds) {
+  control::WalkSetup setup;
+  setup.run.control_steps = static_cast<long>(seconds / setup.run.control_step);
+  return setup;
+}
+
+TEST(OdeRunner, EllipseControllerReproducesTheTeachersWalk) {
+  const auto teacher = run(tool_path("ode-teacher") + " --patterns 300 -o /dev/null --summary - --x0 2");
+  const auto runner = run(tool_path("ode-runner") + " --controller ellipse --duration 15 --summary - --x0 2");
+  ASSERT_EQ(teacher.exit_code, 0) << teacher.err;
+  ASSERT_EQ(runner.exit_code, 0) << runner.err;
+  for (const char* column : {"distance_m", "lateral_drift_m", "max_roll_deg", "fell", "duty_fl"})
+    EXPECT_EQ(tsv_value(teacher.out, column), tsv_value(runner.out, column)) << column;
+  EXPECT_GT(std::stod(tsv_value(runner.out, "distance_m")), 1.0);
+  EXPECT_EQ(tsv_value(runner.out, "controller"), "ellipse");
+}
+
+TEST(Trials, DisturbancesAreReproducibleForASeedAndIndependentOfThreads) {
+  control::WalkSetup setup = short_setup(12);
+  setup.run.simulation.rough.max_height = 0.01;
+  setup.push_impulse = 4.0;  // at a time drawn from each trial's seed
+  std::vector<control::TrialSpec> specs;
+  for (std::uint64_t seed : {3, 3, 4}) specs.push_back({control::ControllerKind::Ellipse, -1, 0, seed});
+  control::TrialOptions options;
+  options.threads = 1;
+  const auto serial = control::run_trials(setup, {}, specs, options);
+  options.threads = 3;
+  const auto parallel = control::run_trials(setup, {}, specs, options);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    EXPECT_EQ(control::trials_tsv_row(serial[i]).substr(0, 40), control::trials_tsv_row(parallel[i]).substr(0, 40));
+    EXPECT_EQ(serial[i].summary.distance, parallel[i].summary.distance);
+  }
+  EXPECT_EQ(serial[0].summary.distance, serial[1].summary.distance);
+  EXPECT_EQ(serial[0].push_time, serial[1].push_time);
+  EXPECT_NE(serial[0].push_time, serial[2].push_time);  // the seed draws the push time
+  EXPECT_NE(serial[0].summary.distance, serial[2].summary.distance);  // and the floor
+  EXPECT_GE(serial[0].push_time, 3.0);
+  EXPECT_LE(serial[0].push_time, 9.0);
+}
+
+TEST(OdeRunner, RefusesANetOfTheWrongShapeWithOneLine) {
+  const std::string dir = test_support::temp_dir();
+  ASSERT_EQ(run(tool_path("elman-net") + " --inputs 2 --hidden 3 --outputs 1 -o " + dir + "/small.net").exit_code, 0);
+  const auto r = run(tool_path("ode-runner") + " --net " + dir + "/small.net --duration 1 --summary " + dir + "/s.tsv");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("needs 16 inputs and 12 outputs"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(run("test -e " + dir + "/s.tsv").exit_code, 0);
+  const auto bad = run(tool_path("ode-runner") + " --net " + dir + "/missing.net");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("missing.net"), std::string::npos);
+}
+
+TEST(OdeRunner, UntrainedNetWalksWithoutCrashingAndIsNotAWalker) {
+  const std::string dir = test_support::temp_dir();
+  ASSERT_EQ(run(tool_path("elman-net") + " --inputs 16 --hidden 10 --outputs 12 --hidden-act Act_TanH "
+                "--output-act Act_IdentityPlusBias -o " + dir + "/zero.net").exit_code, 0);
+  const auto r = run(tool_path("ode-runner") + " " + dir + "/zero.net --duration 8 --summary -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_LT(std::stod(tsv_value(r.out, "distance_m")), 0.2);  // all-zero net: targets fixed, no walk
+  EXPECT_NE(r.err.find("does not walk"), std::string::npos) << r.err;
+}
+
+}  // namespace
