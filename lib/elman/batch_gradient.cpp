@@ -1,6 +1,5 @@
 #include "lib/elman/batch_gradient.h"
 
-#include "lib/elman/exact_tanh.h"
 
 #include <Eigen/Dense>
 
@@ -38,9 +37,8 @@ std::vector<Block> blocks_of(const ElmanNetwork& net, const std::vector<int>& or
   }
   for (Block& b : blocks) {
     const size_t r_count = b.units.size(), j_count = b.sources.size();
-    b.uniform_tanh = b.all_tanh = true;
+    b.uniform_tanh = true;
     for (int u : b.units) {
-      b.all_tanh = b.all_tanh && net.act_func[u] == ActFunc::TanH;
       b.bias.push_back(net.bias[u]);
       b.uniform_tanh = b.uniform_tanh && net.act_func[u] == ActFunc::TanH && net.out_func[u] == OutFunc::Identity;
     }
@@ -149,7 +147,6 @@ void BatchGradient::split_inputs(const ElmanNetwork& net) {
     Block rest;
     rest.units = b.units;
     rest.bias = b.bias;
-    rest.all_tanh = b.all_tanh;
     rest.uniform_tanh = b.uniform_tanh;
     std::vector<float> w_static;
     for (size_t j = 0; j < b.sources.size(); ++j) {
@@ -214,17 +211,6 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
           const int u = b.units[r];
           state.act[u] = state.out[u] = s[r];
           deriv_[u * n + p] = 1.0f - s[r] * s[r];
-        }
-        continue;
-      }
-      if (b.all_tanh) {
-        for (size_t r = 0; r < r_count; ++r) s[r] = s[r] + b.bias[r];
-        exact_tanh(s, s, static_cast<int>(r_count));
-        for (size_t r = 0; r < r_count; ++r) {
-          const int u = b.units[r];
-          state.act[u] = s[r];
-          state.out[u] = output(net.out_func[u], s[r]);
-          deriv_[u * n + p] = derivative(ActFunc::TanH, s[r]);
         }
         continue;
       }

@@ -57,7 +57,6 @@ class BatchGradient {
     std::vector<int> static_inputs;
     Eigen::MatrixXf w_static;    // units × static inputs
     Eigen::MatrixXf pre;         // units × patterns
-    bool all_tanh = false;      // all Act_TanH: exact mode evaluates them together
     bool uniform_tanh = false;  // all Act_TanH with Out_Identity (fast mode vectorises them)
   };
   bool fast_;

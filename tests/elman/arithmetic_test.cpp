@@ -5,10 +5,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
-#include <random>
 
 #include "lib/elman/arith.h"
-#include "lib/elman/exact_tanh.h"
 #include "lib/elman/init.h"
 #include "lib/elman/network.h"
 #include "lib/elman/order.h"
@@ -269,30 +267,6 @@ TEST(JeOrder, ContextsUpdateSynchronously) {
   const float in = 1.0f;
   je_order_step(net, s, &in, &out);
   EXPECT_EQ(s.units.act[4], 0.3f);  // the old context 1, not its new value
-}
-
-TEST(ExactTanh, EqualsGlibcRoundedToFloat) {
-  std::mt19937 gen(2024);
-  std::vector<float> in;
-  for (int i = 0; i < 2000000; ++i) {
-    std::uint32_t b = gen();
-    float x;
-    std::memcpy(&x, &b, sizeof x);
-    in.push_back(x);  // any bit pattern, NaN and infinities included
-    in.push_back(std::ldexp(static_cast<float>(gen() % 16777216) / 16777216.0f, static_cast<int>(gen() % 14) - 10) *
-                 (gen() & 1 ? 1.0f : -1.0f));
-  }
-  for (float x : {0.0f, -0.0f, 0.0625f, -0.0625f, 9.01f, 20.0f, -20.0f, 1e-30f, 1e-40f}) in.push_back(x);
-  std::vector<float> out(in.size());
-  elman::exact_tanh(in.data(), out.data(), static_cast<int>(in.size()));
-  for (size_t i = 0; i < in.size(); ++i) {
-    const float want = static_cast<float>(std::tanh(static_cast<double>(in[i])));
-    if (std::isnan(want)) {
-      ASSERT_TRUE(std::isnan(out[i])) << in[i];
-    } else {
-      ASSERT_EQ(bits(out[i]), bits(want)) << std::hexfloat << in[i];
-    }
-  }
 }
 
 }  // namespace
