@@ -119,11 +119,9 @@ void BatchGradient::build(const ElmanNetwork& net) {
   slope_blocks_ = blocks_of<Block>(net, trained_);
   trained_index_.assign(net.unit_count, -1);
   for (size_t i = 0; i < trained_.size(); ++i) trained_index_[trained_[i]] = static_cast<int>(i);
-  size_t widest = 1, longest = 1;
+  size_t widest = 1;
   for (const Block& b : hidden_blocks_) widest = std::max(widest, b.units.size());
-  for (const Block& b : slope_blocks_) longest = std::max(longest, b.sources.size());
   sums_.resize(widest);
-  gathered_.resize(longest);
   // The outputs the slope sums and the output units read, pattern by pattern.
   std::vector<char> needed(net.unit_count, 0);
   for (int u : trained_)
@@ -225,6 +223,12 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
     float* out_t = out_t_.data();
     const float* out = state.out.data();
     for (int u : kept_) out_t[u * n + p] = out[u];
+    // Each slope block's sources as one row per pattern, for the second phase.
+    for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
+      const std::vector<int>& src = slope_blocks_[bi].sources;
+      float* row = slope_x_[bi].data() + static_cast<size_t>(p) * src.size();
+      for (size_t j = 0; j < src.size(); ++j) row[j] = out[src[j]];
+    }
     if (identity_contexts_) {
       // Act_Identity/Out_Identity contexts: the net input is the new output.
       float* act = state.act.data();
@@ -316,13 +320,11 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
   if (fast_ && !any_skip) {
     // Slope sums as one matrix product per block: tile += (-delta) · sourcesᵀ.
     using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic>;
-    for (const Block& b : slope_blocks_) {
+    for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
+      const Block& b = slope_blocks_[bi];
       const Eigen::Index r_count = static_cast<Eigen::Index>(b.units.size());
       const Eigen::Index j_count = static_cast<Eigen::Index>(b.sources.size());
-      chunk_x_.resize(static_cast<size_t>(count) * j_count);
       chunk_d_.resize(static_cast<size_t>(count) * r_count);
-      for (Eigen::Index j = 0; j < j_count; ++j)
-        std::copy_n(out_t_.data() + b.sources[j] * n + begin, count, chunk_x_.data() + j * count);
       for (Eigen::Index r = 0; r < r_count; ++r) {
         const float* d = delta_.data() + b.units[r] * n + begin;
         float& bg = bias_g_[trained_index_[b.units[r]]];
@@ -331,22 +333,23 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
           bg += -d[i];
         }
       }
-      Eigen::Map<const Matrix> x(chunk_x_.data(), count, j_count);
+      // Rows of sources per pattern, i.e. a column-major j_count × count matrix.
+      Eigen::Map<const Matrix> x(slope_x_[bi].data() + static_cast<size_t>(begin) * j_count, j_count, count);
       Eigen::Map<const Matrix> d(chunk_d_.data(), count, r_count);
       // tile is [unit][position], i.e. a column-major j_count × r_count matrix.
       Eigen::Map<Matrix> t(tile, j_count, r_count);
-      t.noalias() += x.transpose() * d;
+      t.noalias() += x * d;
       tile += r_count * j_count;
     }
     for (int p = begin; p < end; ++p) error_ = error_ + e_[p];
     return;
   }
   // Slope sums, pattern after pattern; the units of a block share the gathered sources.
-  for (const Block& b : slope_blocks_) {
+  for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
+    const Block& b = slope_blocks_[bi];
     const size_t r_count = b.units.size(), j_count = b.sources.size();
     for (int p = begin; p < end; ++p) {
-      float* x = gathered_.data();
-      for (size_t j = 0; j < j_count; ++j) x[j] = out_t_[b.sources[j] * n + p];
+      const float* x = slope_x_[bi].data() + static_cast<size_t>(p) * j_count;
       for (size_t r = 0; r < r_count; ++r) {
         const int u = b.units[r];
         const int k = net.kind[u] == Kind::Output ? trained_index_[u] - static_cast<int>(net.hidden.size()) : -1;
@@ -379,6 +382,8 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
   delta_.resize(units * n);
   skip_.resize(net.outputs.size() * n);
   e_.resize(n);
+  slope_x_.resize(slope_blocks_.size());
+  for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) slope_x_[bi].resize(n * slope_blocks_[bi].sources.size());
   chunk_sums_.resize(n);
   last_output_act_.resize(net.outputs.size());
   // The slope sums continue from g (Quickprop seeds them with its decay term).

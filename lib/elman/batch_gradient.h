@@ -76,9 +76,10 @@ class BatchGradient {
   std::vector<float> e_;       // [pattern]
   std::vector<float> tiles_;   // slope sums per block, [block][unit][position]
   std::vector<float> bias_g_;  // per trained unit
-  std::vector<float> sums_, gathered_, last_output_act_;
+  std::vector<float> sums_, last_output_act_;
+  std::vector<std::vector<float>> slope_x_;  // per slope block: [pattern][position] source outputs
   std::vector<float> chunk_sums_;  // [pattern in chunk]
-  std::vector<float> chunk_x_, chunk_d_, chunk_g_;  // fast mode's matrix operands
+  std::vector<float> chunk_d_;  // fast mode's matrix operand
   float error_ = 0.0f;
 
   struct Job {
