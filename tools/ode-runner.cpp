@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <iostream>
 #include <map>
 #include <string>
@@ -29,11 +30,12 @@ const char* const kDetails =
     "holds them as motor targets for the control step. --margin must be the one\n"
     "the training patterns were made with.\n"
     "A trial \"walks\" when it does not fall and covers at least 90% of the\n"
-    "teacher's distance under the same options (the teacher is run once for\n"
-    "that reference whenever nets are walked). Trials use seeds S..S+N-1.\n"
+    "distance the teacher walks undisturbed under the same robot and gait\n"
+    "options (run once for that reference). Trials use seeds S..S+N-1.\n"
     "--summary: TSV, one row per trial: the columns of ode-teacher --summary,\n"
-    "then controller, trial, seed, push_time_s and phase_rms_*_deg (the net's\n"
-    "targets against the teacher's, each gait period compared at its best phase).\n"
+    "then controller, trial, seed, push_time_s, phase_rms_*_deg (the net's\n"
+    "targets against the teacher's, each gait period compared at its best phase),\n"
+    "walks (0/1) and reference_distance_m.\n"
     "--record: TSV per control step, documented in lib/control/trajectory.h:\n"
     "t_s, body x/y/z and roll/pitch/yaw, each link's centre and quaternion,\n"
     "measured and target angles (deg), bumpers.\n";
@@ -61,11 +63,9 @@ void print_table(const std::vector<Row>& rows, double reference, std::ostream& o
                   r.period_sum / r.trials, r.rms_sum / r.trials);
     out << line;
   }
-  if (reference > 0) {
-    std::snprintf(line, sizeof line, "teacher reference distance %.3f m (walks = no fall and >= 90%% of it)\n",
-                  reference);
-    out << line;
-  }
+  std::snprintf(line, sizeof line, "teacher reference distance %.3f m (walks = no fall and >= %.0f%% of it)\n",
+                reference, 100 * control::kWalkFraction);
+  out << line;
 }
 
 void run(const po::variables_map& vm) {
@@ -123,16 +123,23 @@ void run(const po::variables_map& vm) {
     for (int t = 0; t < trials; ++t) specs.push_back({kind, kind == ControllerKind::Net ? c : -1, t, setup.seed + t});
   options.record = vm.count("record") > 0;
   if (options.record && specs.size() != 1) throw cli::UsageError("--record needs a single walk (one controller, one trial)");
-  // The teacher's distance under the same options (first seed), the yardstick of "walks".
-  const bool with_reference = kind == ControllerKind::Net;
-  if (with_reference) specs.push_back({ControllerKind::Ellipse, -1, 0, setup.seed});
 
+  // The yardstick of "walks": the teacher's distance, undisturbed, under the
+  // same robot and gait options (the ellipse walks themselves when they are that).
+  const bool is_reference = kind == ControllerKind::Ellipse && control::is_undisturbed(setup);
+  std::future<double> reference_walk;
+  if (!is_reference)
+    reference_walk = std::async(std::launch::async, [&setup] {
+      control::TrialOptions single;
+      single.threads = 1;
+      return control::run_trials(control::undisturbed(setup), {}, {{ControllerKind::Ellipse, -1, 0, setup.seed}},
+                                 single)
+          .front()
+          .summary.distance;
+    });
   std::vector<control::TrialResult> results = control::run_trials(setup, nets, specs, options);
-  double reference = 0;
-  if (with_reference) {
-    reference = results.back().summary.distance;
-    results.pop_back();
-  }
+  const double reference = is_reference ? results.front().summary.distance : reference_walk.get();
+  control::mark_walks(results, reference);
 
   std::vector<Row> rows;
   std::map<std::string, std::size_t> row_of;
@@ -140,10 +147,9 @@ void run(const po::variables_map& vm) {
     auto [it, fresh] = row_of.emplace(r.controller + "#" + std::to_string(r.spec.net), rows.size());
     if (fresh) rows.push_back({r.controller});
     Row& row = rows[it->second];
-    const bool walks = !r.summary.fell && (reference <= 0 || r.summary.distance >= 0.9 * reference);
     ++row.trials;
     row.falls += r.summary.fell;
-    row.walks += walks;
+    row.walks += r.walks;
     row.distance_sum += r.summary.distance;
     row.min_distance = std::min(row.min_distance, r.summary.distance);
     row.max_distance = std::max(row.max_distance, r.summary.distance);
@@ -153,11 +159,10 @@ void run(const po::variables_map& vm) {
   if (results.size() == 1) {
     const control::TrialResult& r = results.front();
     std::cerr << r.controller << ":\n" << robot::summary_text(r.summary);
-    if (r.spec.kind == ControllerKind::Net) {
+    if (r.spec.kind == ControllerKind::Net)
       std::fprintf(stderr, "phase-aligned RMS against the teacher: hip %.2f, knee %.2f, ankle %.2f deg\n",
                    r.phase_rms.joint_deg[0], r.phase_rms.joint_deg[1], r.phase_rms.joint_deg[2]);
-      std::fprintf(stderr, "%s (teacher %.3f m)\n", rows.front().walks ? "walks" : "does not walk", reference);
-    }
+    std::fprintf(stderr, "%s (teacher undisturbed %.3f m)\n", r.walks ? "walks" : "does not walk", reference);
   } else {
     print_table(rows, reference, std::cerr);
   }

@@ -87,11 +87,39 @@ std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<Ga
   return results;
 }
 
+WalkSetup undisturbed(const WalkSetup& setup) {
+  WalkSetup clean = setup;
+  const robot::RobotModel nominal_model;
+  const robot::SimulationOptions nominal;
+  clean.model.contact.friction = nominal_model.contact.friction;
+  clean.run.simulation.payload = nominal.payload;
+  clean.run.simulation.motor_scale = nominal.motor_scale;
+  clean.run.simulation.rough.max_height = 0;
+  clean.push_impulse.reset();
+  clean.push_time.reset();
+  return clean;
+}
+
+bool is_undisturbed(const WalkSetup& setup) {
+  const WalkSetup clean = undisturbed(setup);
+  return !setup.push_impulse && setup.model.contact.friction == clean.model.contact.friction &&
+         setup.run.simulation.payload == clean.run.simulation.payload &&
+         setup.run.simulation.motor_scale == clean.run.simulation.motor_scale &&
+         setup.run.simulation.rough.max_height == 0;
+}
+
+void mark_walks(std::vector<TrialResult>& results, double reference_distance) {
+  for (TrialResult& r : results) {
+    r.reference_distance = reference_distance;
+    r.walks = !r.summary.fell && r.summary.distance >= kWalkFraction * reference_distance;
+  }
+}
+
 std::string trials_tsv_header() {
   std::string header = robot::summary_tsv_header();
   header.pop_back();  // its newline
   return header + "\tcontroller\ttrial\tseed\tpush_time_s\tphase_rms_hip_deg\tphase_rms_knee_deg\t"
-                  "phase_rms_ankle_deg\tphase_rms_all_deg\n";
+                  "phase_rms_ankle_deg\tphase_rms_all_deg\twalks\treference_distance_m\n";
 }
 
 std::string trials_tsv_row(const TrialResult& r) {
@@ -100,9 +128,10 @@ std::string trials_tsv_row(const TrialResult& r) {
   char tail[512];
   char push[32] = "NA";
   if (r.push_time >= 0) std::snprintf(push, sizeof push, "%.3f", r.push_time);
-  std::snprintf(tail, sizeof tail, "\t%s\t%d\t%llu\t%s\t%.3f\t%.3f\t%.3f\t%.3f\n", r.controller.c_str(),
+  std::snprintf(tail, sizeof tail, "\t%s\t%d\t%llu\t%s\t%.3f\t%.3f\t%.3f\t%.3f\t%d\t%.4f\n", r.controller.c_str(),
                 r.spec.trial + 1, static_cast<unsigned long long>(r.spec.seed), push, r.phase_rms.joint_deg[0],
-                r.phase_rms.joint_deg[1], r.phase_rms.joint_deg[2], r.phase_rms.all_deg);
+                r.phase_rms.joint_deg[1], r.phase_rms.joint_deg[2], r.phase_rms.all_deg, r.walks ? 1 : 0,
+                r.reference_distance);
   return row + tail;
 }
 

@@ -42,7 +42,23 @@ struct TrialResult {
   PhaseRms phase_rms;    // net against the teacher's cycle, by gait phase
   double push_time = -1; // gait time of the push, < 0 = none
   std::string trajectory;  // with TrialOptions::record
+  // Did not fall and covered at least kWalkFraction of the reference
+  // distance (set by mark_walks).
+  bool walks = false;
+  double reference_distance = 0;
 };
+
+// What counts as walking: no fall and at least this share of the distance the
+// teacher covers undisturbed under the same robot and gait options.
+constexpr double kWalkFraction = 0.9;
+
+// The setup without disturbances (flat floor, no push, nominal friction,
+// payload and motors): where the reference distance is measured.
+WalkSetup undisturbed(const WalkSetup& setup);
+bool is_undisturbed(const WalkSetup& setup);
+
+// Sets walks and reference_distance of every result.
+void mark_walks(std::vector<TrialResult>& results, double reference_distance);
 
 // Runs every trial. Throws std::runtime_error naming the trial when one fails
 // (diverging simulation, non-finite net outputs) after all have stopped.
@@ -53,7 +69,7 @@ std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<Ga
 std::vector<robot::Angles> teacher_cycle(const WalkSetup& setup);
 
 // TSV: the columns of ode-teacher --summary, then controller, trial, seed,
-// push time and the phase-aligned RMS.
+// push time, the phase-aligned RMS, walks (0/1) and the reference distance.
 std::string trials_tsv_header();
 std::string trials_tsv_row(const TrialResult& result);
 
