@@ -37,6 +37,7 @@ std::vector<Block> blocks_of(const ElmanNetwork& net, const std::vector<int>& or
   }
   for (Block& b : blocks) {
     const size_t r_count = b.units.size(), j_count = b.sources.size();
+    for (int u : b.units) b.has_output = b.has_output || net.kind[u] == Kind::Output;
     b.uniform_tanh = true;
     for (int u : b.units) {
       b.bias.push_back(net.bias[u]);
@@ -57,6 +58,18 @@ std::vector<Block> blocks_of(const ElmanNetwork& net, const std::vector<int>& or
 
 // The sums of a block of at most L units, kept in registers; lanes beyond
 // the block's units carry zero weights and are not used.
+// The same for sources already laid out in one row.
+template <int L, typename Block>
+void row_sums(const Block& b, const float* x, float* result) {
+  float s[L] = {};
+  const float* w = b.padded.data();
+  for (size_t j = 0; j < b.sources.size(); ++j) {
+    for (int r = 0; r < L; ++r) s[r] = s[r] + w[r] * x[j];
+    w += L;
+  }
+  std::copy_n(s, b.units.size(), result);
+}
+
 template <int L, typename Block>
 void block_sums(const Block& b, const float* out, float* result) {
   float s[L] = {};
@@ -122,13 +135,9 @@ void BatchGradient::build(const ElmanNetwork& net) {
   size_t widest = 1;
   for (const Block& b : hidden_blocks_) widest = std::max(widest, b.units.size());
   sums_.resize(widest);
-  // The outputs the slope sums and the output units read, pattern by pattern.
-  std::vector<char> needed(net.unit_count, 0);
-  for (int u : trained_)
-    for (int l = net.link_begin[u]; l < net.link_begin[u + 1]; ++l) needed[net.link_src[l]] = 1;
-  kept_.clear();
-  for (int u = 0; u < net.unit_count; ++u)
-    if (needed[u] && net.kind[u] != Kind::Output) kept_.push_back(u);
+  widest = 1;
+  for (const Block& b : slope_blocks_) widest = std::max(widest, b.units.size());
+  finish_sums_.resize(widest);
   identity_contexts_ = true;
   for (int c : net.contexts)
     identity_contexts_ = identity_contexts_ && net.act_func[c] == ActFunc::Identity && net.out_func[c] == OutFunc::Identity;
@@ -220,9 +229,7 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
         deriv_[u * n + p] = derivative(net.act_func[u], a);
       }
     }
-    float* out_t = out_t_.data();
     const float* out = state.out.data();
-    for (int u : kept_) out_t[u * n + p] = out[u];
     // Each slope block's sources as one row per pattern, for the second phase.
     for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
       const std::vector<int>& src = slope_blocks_[bi].sources;
@@ -248,21 +255,36 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
                                 int begin, int end) {
   const size_t n = static_cast<size_t>(n_);
   const int count = end - begin;
-  float* s = chunk_sums_.data();
-  // Outputs, one unit at a time, all patterns of the chunk side by side.
-  for (size_t k = 0; k < net.outputs.size(); ++k) {
-    const int o = net.outputs[k];
-    std::fill(s, s + count, 0.0f);
-    for (int l = net.link_begin[o]; l < net.link_begin[o + 1]; ++l) {
-      const float w = net.weight[l];
-      const float* x = out_t_.data() + net.link_src[l] * n + begin;
-      for (int i = 0; i < count; ++i) s[i] = s[i] + w * x[i];
-    }
-    for (int i = 0; i < count; ++i) {
-      const float a = activation(net.act_func[o], s[i], net.bias[o]);
-      out_t_[o * n + begin + i] = output(net.out_func[o], a);
-      deriv_[o * n + begin + i] = derivative(net.act_func[o], a);
-      if (begin + i == n_ - 1) last_output_act_[k] = a;
+  // Outputs from the sources the sweep laid out per pattern; the units of a
+  // block side by side, each sum in its links' memory order.
+  for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
+    const Block& b = slope_blocks_[bi];
+    if (!b.has_output) continue;
+    const size_t r_count = b.units.size(), j_count = b.sources.size();
+    float* s = finish_sums_.data();
+    for (int p = begin; p < end; ++p) {
+      const float* x = slope_x_[bi].data() + static_cast<size_t>(p) * j_count;
+      if (b.lanes == 4) {
+        row_sums<4>(b, x, s);
+      } else if (b.lanes == 8) {
+        row_sums<8>(b, x, s);
+      } else if (b.lanes == 12) {
+        row_sums<12>(b, x, s);
+      } else if (b.lanes == 16) {
+        row_sums<16>(b, x, s);
+      } else {
+        std::fill(s, s + r_count, 0.0f);
+        for (size_t j = 0; j < j_count; ++j)
+          for (size_t r = 0; r < r_count; ++r) s[r] = s[r] + b.w[j * r_count + r] * x[j];
+      }
+      for (size_t r = 0; r < r_count; ++r) {
+        const int o = b.units[r];
+        if (net.kind[o] != Kind::Output) continue;
+        const float a = activation(net.act_func[o], s[r], net.bias[o]);
+        out_t_[o * n + p] = output(net.out_func[o], a);
+        deriv_[o * n + p] = derivative(net.act_func[o], a);
+        if (p == n_ - 1) last_output_act_[trained_index_[o] - net.hidden.size()] = a;
+      }
     }
   }
   // Errors and output error signals, last output first.
@@ -384,7 +406,6 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
   e_.resize(n);
   slope_x_.resize(slope_blocks_.size());
   for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) slope_x_[bi].resize(n * slope_blocks_[bi].sources.size());
-  chunk_sums_.resize(n);
   last_output_act_.resize(net.outputs.size());
   // The slope sums continue from g (Quickprop seeds them with its decay term).
   tiles_.clear();

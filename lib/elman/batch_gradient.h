@@ -57,18 +57,18 @@ class BatchGradient {
     std::vector<int> static_inputs;
     Eigen::MatrixXf w_static;    // units × static inputs
     Eigen::MatrixXf pre;         // units × patterns
-    bool uniform_tanh = false;  // all Act_TanH with Out_Identity (fast mode vectorises them)
+    bool uniform_tanh = false;
+    bool has_output = false;  // all Act_TanH with Out_Identity (fast mode vectorises them)
   };
   bool fast_;
   std::vector<Block> hidden_blocks_;  // in an order that respects dependencies
   std::vector<Block> slope_blocks_;   // hidden and output units, for the slope sums
   std::vector<int> trained_;          // hidden (topological) then outputs
   std::vector<int> trained_index_;    // unit -> index in trained_, or -1
-  std::vector<int> kept_;             // units whose outputs the second phase reads
   bool identity_contexts_ = false;
 
   int n_ = 0;
-  std::vector<float> out_t_;   // [unit][pattern]
+  std::vector<float> out_t_;   // [unit][pattern], output units
   std::vector<float> deriv_;   // [unit][pattern], hidden and output units
   std::vector<float> acc_;     // [unit][pattern]
   std::vector<float> delta_;   // [unit][pattern], SNNS's delta (not negated)
@@ -76,9 +76,8 @@ class BatchGradient {
   std::vector<float> e_;       // [pattern]
   std::vector<float> tiles_;   // slope sums per block, [block][unit][position]
   std::vector<float> bias_g_;  // per trained unit
-  std::vector<float> sums_, last_output_act_;
+  std::vector<float> sums_, finish_sums_, last_output_act_;
   std::vector<std::vector<float>> slope_x_;  // per slope block: [pattern][position] source outputs
-  std::vector<float> chunk_sums_;  // [pattern in chunk]
   std::vector<float> chunk_d_;  // fast mode's matrix operand
   float error_ = 0.0f;
 
