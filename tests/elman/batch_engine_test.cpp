@@ -50,6 +50,31 @@ void expect_same(const std::string& function, const std::vector<float>& params, 
   EXPECT_EQ(state.out, ref_state.out);
 }
 
+TEST(BatchEngine, FastModeStaysCloseToExact) {
+  BignetOptions o;
+  o.units = {3, 6, 2};
+  o.hidden_act = "Act_TanH";
+  o.output_act = "Act_IdentityPlusBias";
+  ElmanNetwork net = ElmanNetwork::from_file(make_bignet(o), "net");
+  NetState state = net.loaded_state();
+  Drand48 random(8);
+  je_weights(net, state, {-0.5f, 0.5f, 0.0f, 1.0f, 0.2f}, random);
+  PatternData data = random_patterns(1100, 3, 2, 12);
+  ElmanNetwork fast_net = net;
+  NetState fast_state = state;
+  auto spec = LearnSpec::from_snns("JE_Rprop", {0.01f, 1.0f, 0.0f, 0.0f});
+  Trainer exact(spec), fast(spec, true);
+  float e = 0, f = 0;
+  for (int cycle = 1; cycle <= 30; ++cycle) {
+    e = exact.train_cycle(net, state, data);
+    f = fast.train_cycle(fast_net, fast_state, data);
+    if (cycle == 1) {
+      EXPECT_NEAR(f, e, 1e-4 * e);  // same weights: only sum order and tanh differ
+    }
+  }
+  EXPECT_NEAR(f, e, 0.01 * e);
+}
+
 TEST(BatchEngine, RpropSmallSet) { expect_same("JE_Rprop", {0.05f, 10.0f, 3.0f, 1.0f}, 40); }
 TEST(BatchEngine, RpropThreaded) { expect_same("JE_Rprop", {0.05f, 10.0f, 0.0f, 1.0f}, 1100); }
 TEST(BatchEngine, QuickpropWithTolerance) { expect_same("JE_Quickprop", {0.05f, 1.75f, 0.0001f, 0.1f, 1.0f}, 700); }
