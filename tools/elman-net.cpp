@@ -6,7 +6,6 @@
 #include "formats/timestamp.h"
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
-#include "lib/elman/arguments.h"
 #include "lib/elman/bignet.h"
 #include "lib/elman/init.h"
 #include "lib/elman/network.h"
@@ -91,6 +90,5 @@ int main(int argc, char** argv) {
       "elman-net", "elman-net --inputs I --hidden H[,H2...] --outputs O [options]",
       "Writes an Elman or Jordan net laid out exactly as SNNS 4.3's BigNet panels create it (learning function "
       "JE_BP, update function JE_Order, all values 0 unless --init-func)."};
-  elman::NumberArguments args(argc, argv, {"learn-params", "init-params"});
-  return cli::run_tool(info, args.argc(), args.argv(), options, {}, run);
+  return cli::run_tool(info, argc, argv, options, {}, run);
 }

@@ -7,7 +7,6 @@
 #include "formats/timestamp.h"
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
-#include "lib/elman/arguments.h"
 #include "lib/elman/files.h"
 #include "lib/elman/order.h"
 #include "lib/elman/training.h"
@@ -76,6 +75,5 @@ int main(int argc, char** argv) {
       "act column of the file unless --context-act, teacher forcing) and prints SSE MSE SSEPU as batchman's "
       "print does. With --res it writes the result file as saveResult does: JE_Order once per pattern, "
       "continuing from the file's context state (or, with --res-after-test, from the state the test left)."};
-  elman::NumberArguments args(argc, argv, {"learn-params", "init-params"});
-  return cli::run_tool(info, args.argc(), args.argv(), options, {}, run);
+  return cli::run_tool(info, argc, argv, options, {}, run);
 }

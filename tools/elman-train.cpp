@@ -15,7 +15,6 @@
 #include "formats/timestamp.h"
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
-#include "lib/elman/arguments.h"
 #include "lib/elman/files.h"
 #include "lib/elman/init.h"
 #include "lib/elman/order.h"
@@ -197,6 +196,5 @@ int main(int argc, char** argv) {
       "last bits and trajectories drift apart slowly (final errors stay close). It applies to JE_Rprop and\n"
       "JE_Quickprop on Elman nets; JE_BP, JE_BP_Momentum (online) and Jordan nets always run exact.\n"
       "The exact mode is bit-identical to SNNS and already runs batched over a second thread.\n"};
-  elman::NumberArguments args(argc, argv, {"learn-params", "init-params"});
-  return cli::run_tool(info, args.argc(), args.argv(), options, {}, run);
+  return cli::run_tool(info, argc, argv, options, {}, run);
 }

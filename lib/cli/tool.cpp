@@ -1,11 +1,48 @@
 #include "lib/cli/tool.h"
 
+#include <cstdlib>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "formats/error.h"
 #include "project_version.h"
 
 namespace cli {
+namespace {
+
+bool is_number(const std::string& text) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  std::strtod(text.c_str(), &end);
+  return *end == '\0';
+}
+
+// Boost.Program_options reads "-1" as an option, so a list option could not
+// take negative numbers ("--init-params 1 -1 0.3 1 0.5"): every number after
+// a composing multi-token option becomes its own "--option=value" argument.
+std::vector<std::string> number_lists_attached(int argc, char** argv, const po::options_description& options) {
+  std::vector<std::string> lists;
+  for (const auto& option : options.options())
+    if (option->semantic()->max_tokens() > 1 && option->semantic()->is_composing())
+      lists.push_back(option->long_name());
+  std::vector<std::string> args;
+  std::string current;  // the list option being read, if any
+  for (int i = 0; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (!current.empty() && is_number(arg)) {
+      args.push_back("--" + current + "=" + arg);
+      continue;
+    }
+    current.clear();
+    for (const std::string& name : lists)
+      if (arg == "--" + name) current = name;
+    if (current.empty()) args.push_back(arg);
+  }
+  return args;
+}
+
+}  // namespace
 
 int run_tool(const ToolInfo& info, int argc, char** argv, po::options_description options,
              const po::positional_options_description& positional,
@@ -15,7 +52,12 @@ int run_tool(const ToolInfo& info, int argc, char** argv, po::options_descriptio
       ("version", "print the version and exit");
   try {
     po::variables_map vm;
-    po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
+    const std::vector<std::string> args = number_lists_attached(argc, argv, options);
+    po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end()))
+                  .options(options)
+                  .positional(positional)
+                  .run(),
+              vm);
     if (vm.count("help")) {
       std::cout << "usage: " << info.usage << "\n\n" << info.summary << "\n\n" << options;
       if (*info.details) std::cout << "\n" << info.details;

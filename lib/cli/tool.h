@@ -17,7 +17,8 @@ struct ToolInfo {
 };
 
 // Parses the command line against `options` (to which --help and --version
-// are added) and `positional`, then calls `body`. Returns the exit status:
+// are added) and `positional`, then calls `body`. Composing multi-token
+// options take negative numbers ("--init-params 1 -1 0.3 1 0.5"). Returns the exit status:
 // 0 on success, 1 on bad usage or bad input (message on stderr), 0 after
 // --help/--version.
 int run_tool(const ToolInfo& info, int argc, char** argv, po::options_description options,
