@@ -16,7 +16,7 @@ target_compile_definitions(test_support PUBLIC
 # add_suite(DIR LABEL LIBS lib... TOOLS tool...): tests/DIR/*.cpp become the
 # test program DIR_tests, its tests get the CTest label LABEL.
 function(add_suite dir label)
-  cmake_parse_arguments(SUITE "" "" "LIBS;TOOLS" ${ARGN})
+  cmake_parse_arguments(SUITE "WHOLE" "" "LIBS;TOOLS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT sources)
     return()
@@ -28,7 +28,13 @@ function(add_suite dir label)
       add_dependencies(${dir}_tests ${tool})
     endif()
   endforeach()
-  gtest_discover_tests(${dir}_tests PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  if(SUITE_WHOLE)
+    # One CTest test for the whole program: its tests share one costly set-up.
+    add_test(NAME ${dir} COMMAND ${dir}_tests)
+    set_tests_properties(${dir} PROPERTIES LABELS ${label})
+  else()
+    gtest_discover_tests(${dir}_tests PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 # unit: small cases written in the tests themselves.
@@ -42,3 +48,5 @@ add_suite(robot unit LIBS robot elman cli TOOLS ode-teacher ode-runner)
 add_suite(robot_sim sim LIBS robot elman cli TOOLS ode-teacher ode-runner)
 add_suite(control unit LIBS control TOOLS ode-runner)
 add_suite(control_sim sim LIBS control TOOLS ode-runner ode-teacher elman-net elman-train)
+# pipeline: samples/paper.sh --reduced end to end, and its pictures.
+add_suite(pipeline pipeline WHOLE TOOLS ode-teacher elman-net elman-train elman-test ode-runner)
