@@ -40,11 +40,11 @@ plot fig6_learning_curve "set datafile separator '\t'; set key autotitle columnh
   set title 'Learning curves: Elman 16-10-12, JE\\_Rprop 0.001 0.01 5 0 (paper settings)';
   set key outside right; set grid;
   set arrow from graph 0, first 0.0106 to graph 1, first 0.0106 nohead dt 2 lc rgb 'black';
-  set label 'paper, learning 0.0106' at graph 0.02, first 0.0106 offset 0,0.6 font ',9';
+  set label 'paper, learning 0.0106' at graph 0.75, first 0.0106 offset 0,-0.7 font ',9';
   set arrow from graph 0, first 0.0182 to graph 1, first 0.0182 nohead dt 3 lc rgb 'black';
-  set label 'paper, generalisation 0.0182' at graph 0.02, first 0.0182 offset 0,0.6 font ',9';
+  set label 'paper, generalisation 0.0182' at graph 0.45, first 0.0182 offset 0,0.6 font ',9';
   set arrow from graph 0, first $copy_level to graph 1, first $copy_level nohead dt 4 lc rgb 'gray40';
-  set label 'copying the inputs $copy_level' at graph 0.55, first $copy_level offset 0,0.6 font ',9';
+  set label 'copying the inputs $copy_level' at graph 0.75, first $copy_level offset 0,0.6 font ',9';
   set yrange [*<0.005:*];
   plot ${curves%, }"
 

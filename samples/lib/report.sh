@@ -23,10 +23,10 @@ joint angles), scaled to [-1, 1].
 
 ## Table 5
 
-Five Elman nets 16-10-12 trained with JE_Rprop for the paper's settings; the best
+Elman nets 16-10-12 trained with JE_Rprop for the paper's settings; the best
 epoch is the tested cycle (every 10) with the lowest generalisation error. Each net
 then walked the robot closed loop; "checkpoint picked by walking" is the checkpoint
-(every 100 cycles) that walked farthest without falling in a short walk.
+(saved every few hundred cycles) that walked farthest without falling in a short walk.
 
 $(cat "$out/table5.md")
 
