@@ -69,7 +69,7 @@ NR == 1 {
   if ($0 == "") fail(1, "no header line (the first line is empty)", $0)
   for (i = 1; i <= NF; ++i) column[$i] = i
   if (!("t_s" in column)) fail(1, "no header line with t_s (not an ode-runner --record file?)", $0)
-  for (k = 1; k <= n; ++k) if (!(want[k] in column)) fail(1, "missing column " want[k], $0)
+  for (k = 1; k <= n; ++k) if (!(want[k] in column)) fail(1, "missing column \"" want[k] "\"", $0)
   fields = NF
   line = want[1]
   for (k = 2; k <= n; ++k) line = line "\t" want[k]
