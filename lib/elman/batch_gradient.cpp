@@ -1,13 +1,15 @@
 #include "lib/elman/batch_gradient.h"
 
-
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
 #include <condition_variable>
+#include <cstring>
 #include <mutex>
 #include <thread>
+
+#include "lib/elman/exact_tanh.h"
 
 namespace elman {
 namespace {
@@ -84,6 +86,76 @@ void block_sums(const Block& b, const float* out, float* result) {
 
 float quickprop_delta_hidden(float deriv, float acc) {
   return static_cast<float>((static_cast<double>(deriv) + 0.1) * acc);
+}
+
+// Exact slope sums of one block over patterns begin..end, each in pattern
+// order: t[r][j] = t[r][j] + (-delta_r[p]) * x[p][j]. The accumulators of
+// RB units × JV vectors of sources stay in registers for the whole chunk.
+// The vectors are plain IEEE float lanes (no FMA), so the vector width does
+// not change a single rounding.
+template <typename V, int RB, int JV>
+inline __attribute__((always_inline)) void slope_tile(float* t, int stride, const float* const* delta,
+                                                      const float* x, int begin, int end) {
+  constexpr int W = sizeof(V) / sizeof(float);
+  V acc[RB][JV];
+  for (int r = 0; r < RB; ++r)
+    for (int v = 0; v < JV; ++v) std::memcpy(&acc[r][v], t + r * stride + v * W, sizeof(V));
+  const float* row = x + static_cast<size_t>(begin) * stride;
+  for (int p = begin; p < end; ++p, row += stride) {
+    V xs[JV];
+    for (int v = 0; v < JV; ++v) std::memcpy(&xs[v], row + v * W, sizeof(V));
+    for (int r = 0; r < RB; ++r) {
+      const float m = -delta[r][p];
+      V nd;
+      for (int i = 0; i < W; ++i) nd[i] = m;
+      for (int v = 0; v < JV; ++v) acc[r][v] = acc[r][v] + nd * xs[v];
+    }
+  }
+  for (int r = 0; r < RB; ++r)
+    for (int v = 0; v < JV; ++v) std::memcpy(t + r * stride + v * W, &acc[r][v], sizeof(V));
+}
+
+template <typename V, int RB>
+inline __attribute__((always_inline)) void slope_rows(float* t, int stride, const float* const* delta,
+                                                      const float* x, int begin, int end) {
+  constexpr int W = sizeof(V) / sizeof(float);
+  int j = 0;
+  for (; j + 2 * W <= stride; j += 2 * W) slope_tile<V, RB, 2>(t + j, stride, delta, x + j, begin, end);
+  if (j < stride) slope_tile<V, RB, 1>(t + j, stride, delta, x + j, begin, end);
+}
+
+// stride: a multiple of 8.
+template <typename V>
+inline __attribute__((always_inline)) void slope_block(float* t, int units, int stride, const float* const* delta,
+                                                       const float* x, int begin, int end) {
+  int r = 0;
+  for (; r + 4 <= units; r += 4) slope_rows<V, 4>(t + r * stride, stride, delta + r, x, begin, end);
+  switch (units - r) {
+    case 3: slope_rows<V, 3>(t + r * stride, stride, delta + r, x, begin, end); break;
+    case 2: slope_rows<V, 2>(t + r * stride, stride, delta + r, x, begin, end); break;
+    case 1: slope_rows<V, 1>(t + r * stride, stride, delta + r, x, begin, end); break;
+    default: break;
+  }
+}
+
+using Float4 = float __attribute__((vector_size(16)));
+using Float8 = float __attribute__((vector_size(32)));
+
+void slope_block_sse(float* t, int units, int stride, const float* const* delta, const float* x, int begin,
+                     int end) {
+  slope_block<Float4>(t, units, stride, delta, x, begin, end);
+}
+
+// AVX2 only widens the lanes; chosen at run time where the CPU has it.
+__attribute__((target("avx2"))) void slope_block_avx2(float* t, int units, int stride, const float* const* delta,
+                                                      const float* x, int begin, int end) {
+  slope_block<Float8>(t, units, stride, delta, x, begin, end);
+}
+
+void exact_slopes(float* t, int units, int stride, const float* const* delta, const float* x, int begin, int end) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) slope_block_avx2(t, units, stride, delta, x, begin, end);
+  else slope_block_sse(t, units, stride, delta, x, begin, end);
 }
 
 }  // namespace
@@ -221,6 +293,17 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
         }
         continue;
       }
+      if (b.uniform_tanh) {
+        // tanh_act's arithmetic, the whole block at once.
+        for (size_t r = 0; r < r_count; ++r) s[r] = s[r] + b.bias[r];
+        tanh_exact(s, s, static_cast<int>(r_count));
+        for (size_t r = 0; r < r_count; ++r) {
+          const int u = b.units[r];
+          state.act[u] = state.out[u] = s[r];
+          deriv_[u * n + p] = derivative(ActFunc::TanH, s[r]);
+        }
+        continue;
+      }
       for (size_t r = 0; r < r_count; ++r) {
         const int u = b.units[r];
         const float a = activation(net.act_func[u], s[r], net.bias[u]);
@@ -233,7 +316,7 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
     // Each slope block's sources as one row per pattern, for the second phase.
     for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
       const std::vector<int>& src = slope_blocks_[bi].sources;
-      float* row = slope_x_[bi].data() + static_cast<size_t>(p) * src.size();
+      float* row = slope_x_[bi].data() + static_cast<size_t>(p) * slope_blocks_[bi].stride;
       for (size_t j = 0; j < src.size(); ++j) row[j] = out[src[j]];
     }
     if (identity_contexts_) {
@@ -263,7 +346,7 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
     const size_t r_count = b.units.size(), j_count = b.sources.size();
     float* s = finish_sums_.data();
     for (int p = begin; p < end; ++p) {
-      const float* x = slope_x_[bi].data() + static_cast<size_t>(p) * j_count;
+      const float* x = slope_x_[bi].data() + static_cast<size_t>(p) * b.stride;
       if (b.lanes == 4) {
         row_sums<4>(b, x, s);
       } else if (b.lanes == 8) {
@@ -340,50 +423,52 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
   }
   float* tile = tiles_.data();
   if (fast_ && !any_skip) {
-    // Slope sums as one matrix product per block: tile += (-delta) · sourcesᵀ.
+    // Slope sums as one matrix product per block: tile += sources · (-delta)ᵀ,
+    // the bias as the constant source.
     using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic>;
+    using Strided = Eigen::OuterStride<>;
     for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
       const Block& b = slope_blocks_[bi];
       const Eigen::Index r_count = static_cast<Eigen::Index>(b.units.size());
-      const Eigen::Index j_count = static_cast<Eigen::Index>(b.sources.size());
+      const Eigen::Index j_count = static_cast<Eigen::Index>(b.sources.size()) + 1;
       chunk_d_.resize(static_cast<size_t>(count) * r_count);
       for (Eigen::Index r = 0; r < r_count; ++r) {
-        const float* d = delta_.data() + b.units[r] * n + begin;
-        float& bg = bias_g_[trained_index_[b.units[r]]];
-        for (int i = 0; i < count; ++i) {
-          chunk_d_[r * count + i] = -d[i];
-          bg += -d[i];
-        }
+        const float* d = b.delta_rows[r] + begin;
+        for (int i = 0; i < count; ++i) chunk_d_[r * count + i] = -d[i];
       }
       // Rows of sources per pattern, i.e. a column-major j_count × count matrix.
-      Eigen::Map<const Matrix> x(slope_x_[bi].data() + static_cast<size_t>(begin) * j_count, j_count, count);
+      Eigen::Map<const Matrix, 0, Strided> x(slope_x_[bi].data() + static_cast<size_t>(begin) * b.stride, j_count,
+                                             count, Strided(b.stride));
       Eigen::Map<const Matrix> d(chunk_d_.data(), count, r_count);
       // tile is [unit][position], i.e. a column-major j_count × r_count matrix.
-      Eigen::Map<Matrix> t(tile, j_count, r_count);
+      Eigen::Map<Matrix, 0, Strided> t(tile, j_count, r_count, Strided(b.stride));
       t.noalias() += x * d;
-      tile += r_count * j_count;
+      tile += r_count * b.stride;
     }
     for (int p = begin; p < end; ++p) error_ = error_ + e_[p];
     return;
   }
-  // Slope sums, pattern after pattern; the units of a block share the gathered sources.
   for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
     const Block& b = slope_blocks_[bi];
-    const size_t r_count = b.units.size(), j_count = b.sources.size();
+    const size_t r_count = b.units.size();
+    if (!any_skip) {
+      exact_slopes(tile, static_cast<int>(r_count), b.stride, b.delta_rows.data(), slope_x_[bi].data(), begin, end);
+      tile += r_count * b.stride;
+      continue;
+    }
+    // Pattern after pattern, leaving out the outputs inside the tolerance.
     for (int p = begin; p < end; ++p) {
-      const float* x = slope_x_[bi].data() + static_cast<size_t>(p) * j_count;
+      const float* x = slope_x_[bi].data() + static_cast<size_t>(p) * b.stride;
       for (size_t r = 0; r < r_count; ++r) {
         const int u = b.units[r];
         const int k = net.kind[u] == Kind::Output ? trained_index_[u] - static_cast<int>(net.hidden.size()) : -1;
-        if (any_skip && k >= 0 && skip_[k * n + p]) continue;
+        if (k >= 0 && skip_[k * n + p]) continue;
         const float nd = -delta_[u * n + p];
-        float& bg = bias_g_[trained_index_[u]];
-        bg = bg + nd;
-        float* t = tile + r * j_count;
-        for (size_t j = 0; j < j_count; ++j) t[j] = t[j] + nd * x[j];
+        float* t = tile + r * b.stride;
+        for (size_t j = 0; j <= b.sources.size(); ++j) t[j] = t[j] + nd * x[j];  // x[J] = 1: the bias
       }
     }
-    tile += r_count * j_count;
+    tile += r_count * b.stride;
   }
   for (int p = begin; p < end; ++p) error_ = error_ + e_[p];
 }
@@ -405,16 +490,29 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
   skip_.resize(net.outputs.size() * n);
   e_.resize(n);
   slope_x_.resize(slope_blocks_.size());
-  for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) slope_x_[bi].resize(n * slope_blocks_[bi].sources.size());
+  for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
+    Block& b = slope_blocks_[bi];
+    const size_t j_count = b.sources.size();
+    b.stride = static_cast<int>((j_count + 1 + 7) / 8 * 8);
+    // The sweep writes the sources only; the 1 of the bias and the zero
+    // padding stay from the first cycle.
+    std::vector<float>& x = slope_x_[bi];
+    if (x.size() != n * b.stride || x[j_count] != 1.0f) {
+      x.assign(n * b.stride, 0.0f);
+      for (size_t p = 0; p < n; ++p) x[p * b.stride + j_count] = 1.0f;
+    }
+    b.delta_rows.clear();
+    for (int u : b.units) b.delta_rows.push_back(delta_.data() + u * n);
+  }
   last_output_act_.resize(net.outputs.size());
   // The slope sums continue from g (Quickprop seeds them with its decay term).
   tiles_.clear();
   for (const Block& b : slope_blocks_)
-    for (int u : b.units)
+    for (int u : b.units) {
       for (size_t j = 0; j < b.sources.size(); ++j) tiles_.push_back(g[net.unit_count + net.link_begin[u] + j]);
-  bias_g_.resize(trained_.size());
-  for (size_t i = 0; i < trained_.size(); ++i) bias_g_[i] = g[trained_[i]];
-
+      tiles_.push_back(g[u]);
+      tiles_.resize(tiles_.size() + b.stride - b.sources.size() - 1, 0.0f);
+    }
   reset_contexts(net, state);
   error_ = 0.0f;
   if (n_ < 2 * kChunk) {
@@ -450,9 +548,11 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
   }
   const float* tile = tiles_.data();
   for (const Block& b : slope_blocks_)
-    for (int u : b.units)
-      for (size_t j = 0; j < b.sources.size(); ++j) g[net.unit_count + net.link_begin[u] + j] = *tile++;
-  for (size_t i = 0; i < trained_.size(); ++i) g[trained_[i]] = bias_g_[i];
+    for (int u : b.units) {
+      for (size_t j = 0; j < b.sources.size(); ++j) g[net.unit_count + net.link_begin[u] + j] = tile[j];
+      g[u] = tile[b.sources.size()];
+      tile += b.stride;
+    }
   return error_;
 }
 

@@ -57,8 +57,12 @@ class BatchGradient {
     std::vector<int> static_inputs;
     Eigen::MatrixXf w_static;    // units × static inputs
     Eigen::MatrixXf pre;         // units × patterns
-    bool uniform_tanh = false;
-    bool has_output = false;  // all Act_TanH with Out_Identity (fast mode vectorises them)
+    bool uniform_tanh = false;  // all Act_TanH with Out_Identity: the block's tanh at once
+    bool has_output = false;
+    // Slope blocks: the row length of slope_x_ and of the block's tiles_
+    // (the sources, then a constant 1 for the bias, zero-padded to 8).
+    int stride = 0;
+    std::vector<const float*> delta_rows;  // per unit, into delta_
   };
   bool fast_;
   std::vector<Block> hidden_blocks_;  // in an order that respects dependencies
@@ -74,8 +78,7 @@ class BatchGradient {
   std::vector<float> delta_;   // [unit][pattern], SNNS's delta (not negated)
   std::vector<unsigned char> skip_;  // [output k][pattern]: inside the tolerance
   std::vector<float> e_;       // [pattern]
-  std::vector<float> tiles_;   // slope sums per block, [block][unit][position]
-  std::vector<float> bias_g_;  // per trained unit
+  std::vector<float> tiles_;   // slope sums per block, [block][unit][stride]: links, then the bias
   std::vector<float> sums_, finish_sums_, last_output_act_;
   std::vector<std::vector<float>> slope_x_;  // per slope block: [pattern][position] source outputs
   std::vector<float> chunk_d_;  // fast mode's matrix operand

@@ -1,0 +1,124 @@
+#include "lib/elman/exact_tanh.h"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <immintrin.h>
+
+namespace elman {
+namespace {
+
+constexpr int kLanes = 4;          // one group; fixed so the loops vectorise
+constexpr double kMargin = 1e-13;  // 40 times the approximation's error bound
+constexpr double kGrid = 32.0;     // table steps per unit
+constexpr double kLimit = 20.0;    // tanh rounds to 1.0f long before 20
+constexpr int kTable = static_cast<int>(kLimit * kGrid) + 1;
+
+// tanh at the grid points, from libm (within 2 ulp).
+const std::array<double, kTable>& table() {
+  static const std::array<double, kTable> t = [] {
+    std::array<double, kTable> v{};
+    for (int i = 0; i < kTable; ++i) v[i] = std::tanh(i / kGrid);
+    return v;
+  }();
+  return t;
+}
+
+// Taylor coefficients of tanh(u)/u in u². For |u| <= 1/64 the first omitted
+// term is under 1e-20 relative.
+constexpr double kC3 = -1.0 / 3, kC5 = 2.0 / 15, kC7 = -17.0 / 315, kC9 = 62.0 / 2835;
+
+// |x| = h + l with h on the grid and |l| <= 1/64:
+//   tanh(h + l) = (T + U) / (1 + T U),  T = tanh(h), U = tanh(l).
+// T is within 2 ulp, U within 2 ulp; T + U loses at most a factor 3 of that
+// (|U| <= T/2 unless h = 0, where T = 0), 1 + TU, the division and the rest
+// add about 4 ulp: about 10 ulp, 2.2e-15 relative, in all.
+void group(const float* x, float* y, int* ok) {
+  const double* tab = table().data();
+  double t[kLanes];
+  for (int i = 0; i < kLanes; ++i) {
+    const double v = std::fabs(static_cast<double>(x[i]));
+    const double a = v < kLimit ? v : kLimit;  // and NaN -> kLimit (caught below)
+    const int k = static_cast<int>(a * kGrid + 0.5);
+    const double l = a - k / kGrid;  // exact
+    const double l2 = l * l;
+    double q = kC9;
+    q = q * l2 + kC7;
+    q = q * l2 + kC5;
+    q = q * l2 + kC3;
+    const double u = l + l * (l2 * q);
+    const double h = tab[k];
+    t[i] = (h + u) / (1.0 + h * u);
+  }
+  // Rounding is monotonic: when t(1 - m) and t(1 + m) round to the same
+  // float, so does everything between them, the exact tanh included.
+  // (Also true for t = 0, i.e. x = ±0.)
+  for (int i = 0; i < kLanes; ++i) {
+    const float below = static_cast<float>(t[i] * (1.0 - kMargin));
+    const float above = static_cast<float>(t[i] * (1.0 + kMargin));
+    ok[i] = (below == above) & (x[i] == x[i]);
+    y[i] = std::copysign(below, x[i]);
+  }
+}
+
+// The same arithmetic on four lanes with AVX2 (plain IEEE double lanes, no
+// FMA: every rounding as above). Lanes beyond `count` are neither read nor
+// written. Returns the lanes that need std::tanh (left as they are in y).
+__attribute__((target("avx2"))) int group_avx2(const float* x, float* y, int count) {
+  const __m128i lanes = _mm_cmpgt_epi32(_mm_set1_epi32(count), _mm_setr_epi32(0, 1, 2, 3));
+  const __m128 xf = _mm_maskload_ps(x, lanes);
+  const __m128 sign = _mm_set1_ps(-0.0f);
+  const __m256d v = _mm256_cvtps_pd(_mm_andnot_ps(sign, xf));
+  const __m256d a = _mm256_min_pd(v, _mm256_set1_pd(kLimit));  // NaN -> kLimit (caught below)
+  const __m128i k = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(a, _mm256_set1_pd(kGrid)), _mm256_set1_pd(0.5)));
+  const __m256d l = _mm256_sub_pd(a, _mm256_mul_pd(_mm256_cvtepi32_pd(k), _mm256_set1_pd(1.0 / kGrid)));
+  const __m256d l2 = _mm256_mul_pd(l, l);
+  __m256d q = _mm256_set1_pd(kC9);
+  q = _mm256_add_pd(_mm256_mul_pd(q, l2), _mm256_set1_pd(kC7));
+  q = _mm256_add_pd(_mm256_mul_pd(q, l2), _mm256_set1_pd(kC5));
+  q = _mm256_add_pd(_mm256_mul_pd(q, l2), _mm256_set1_pd(kC3));
+  const __m256d u = _mm256_add_pd(l, _mm256_mul_pd(l, _mm256_mul_pd(l2, q)));
+  const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
+  const __m256d h = _mm256_mask_i32gather_pd(_mm256_setzero_pd(), table().data(), k, all, 8);
+  const __m256d t = _mm256_div_pd(_mm256_add_pd(h, u), _mm256_add_pd(_mm256_set1_pd(1.0), _mm256_mul_pd(h, u)));
+  const __m128 below = _mm256_cvtpd_ps(_mm256_mul_pd(t, _mm256_set1_pd(1.0 - kMargin)));
+  const __m128 above = _mm256_cvtpd_ps(_mm256_mul_pd(t, _mm256_set1_pd(1.0 + kMargin)));
+  const __m128 ok = _mm_and_ps(_mm_cmpeq_ps(below, above), _mm_cmpord_ps(xf, xf));
+  // Only the lanes that are done: x may be y, and the others still need x.
+  const __m128 done = _mm_and_ps(ok, _mm_castsi128_ps(lanes));
+  _mm_maskstore_ps(y, _mm_castps_si128(done), _mm_or_ps(below, _mm_and_ps(sign, xf)));  // t >= 0: copysign is an or
+  return ~_mm_movemask_ps(done) & _mm_movemask_ps(_mm_castsi128_ps(lanes));
+}
+
+}  // namespace
+
+void tanh_exact(const float* x, float* y, int n) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (!avx2) {
+    tanh_exact_portable(x, y, n);
+    return;
+  }
+  for (int begin = 0; begin < n; begin += kLanes) {
+    const int redo = group_avx2(x + begin, y + begin, n - begin);
+    if (redo)
+      for (int i = 0; i < kLanes; ++i)
+        if (redo >> i & 1) y[begin + i] = static_cast<float>(std::tanh(static_cast<double>(x[begin + i])));
+  }
+}
+
+void tanh_exact_portable(const float* x, float* y, int n) {
+  float in[kLanes], out[kLanes];
+  int ok[kLanes];
+  for (int begin = 0; begin < n; begin += kLanes) {
+    const int count = n - begin < kLanes ? n - begin : kLanes;
+    std::memset(in, 0, sizeof in);
+    std::memcpy(in, x + begin, sizeof(float) * count);
+    group(in, out, ok);
+    for (int i = 0; i < count; ++i)
+      if (!ok[i]) out[i] = static_cast<float>(std::tanh(static_cast<double>(in[i])));
+    std::memcpy(y + begin, out, sizeof(float) * count);
+  }
+}
+
+}  // namespace elman
