@@ -50,3 +50,4 @@ add_suite(control unit LIBS control TOOLS ode-runner)
 add_suite(control_sim sim LIBS control TOOLS ode-runner ode-teacher elman-net elman-train)
 # pipeline: samples/paper.sh --reduced end to end, and its pictures.
 add_suite(pipeline pipeline WHOLE TOOLS ode-teacher elman-net elman-train elman-test ode-runner)
+add_suite(viewer sim WHOLE TOOLS ode-runner)

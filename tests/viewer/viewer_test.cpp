@@ -1,0 +1,236 @@
+// samples/viewer/make-viewer.sh end to end: a short walk recorded by
+// ode-runner becomes a page that headless Chromium draws at the times the URL
+// fragment asks for; bad input gives one line on stderr and no page.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "support/test_support.h"
+
+namespace {
+
+using test_support::read_file;
+using test_support::run;
+
+const std::string script = std::string(SOURCE_DIR) + "/samples/viewer/make-viewer.sh";
+
+std::string shell_quoted(const std::string& text) { return "'" + text + "'"; }
+
+// The first line of the recorded walk split into cells, and every row.
+std::vector<std::vector<std::string>> table(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line, cell;
+  while (std::getline(in, line)) {
+    std::istringstream cells(line);
+    rows.emplace_back();
+    while (std::getline(cells, cell, '\t')) rows.back().push_back(cell);
+  }
+  return rows;
+}
+
+std::string join(const std::vector<std::string>& cells) {
+  std::string line;
+  for (const auto& c : cells) line += (line.empty() ? "" : "\t") + c;
+  return line;
+}
+
+// The values of the page's hidden probe line: key=value, label="...".
+std::map<std::string, std::string> probe_fields(const std::string& dom) {
+  std::map<std::string, std::string> fields;
+  const std::string tag = "<pre id=\"probe\">viewer-probe ";
+  auto start = dom.find(tag);
+  if (start == std::string::npos) return fields;
+  start += tag.size();
+  const std::string line = dom.substr(start, dom.find('<', start) - start);
+  const auto label = line.find("label=\"");
+  if (label != std::string::npos) {
+    const auto open = label + 7;
+    fields["label"] = line.substr(open, line.find('"', open) - open);
+  }
+  std::istringstream in(line);
+  std::string item;
+  while (in >> item) {
+    const auto eq = item.find('=');
+    if (eq != std::string::npos && item.compare(0, eq, "label") != 0) fields[item.substr(0, eq)] = item.substr(eq + 1);
+  }
+  return fields;
+}
+
+class Viewer : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir = test_support::temp_dir();
+    walk = dir + "/walk.tsv";
+    page = dir + "/walk.html";
+    const auto rec = run(shell_quoted(test_support::tool_path("ode-runner")) +
+                         " --controller ellipse --duration 6 --record " + shell_quoted(walk));
+    record_exit = rec.exit_code;
+    record_err = rec.err;
+    if (record_exit != 0) return;
+    const auto build = run(shell_quoted(script) + " " + shell_quoted(walk) + " " + shell_quoted(page));
+    build_exit = build.exit_code;
+    build_err = build.err;
+    const auto which = run("command -v chromium || command -v chromium-browser");
+    chromium = which.exit_code == 0 ? which.out.substr(0, which.out.find('\n')) : "";
+  }
+  static void TearDownTestSuite() { run("rm -rf " + shell_quoted(dir)); }
+
+  void SetUp() override {
+    ASSERT_EQ(record_exit, 0) << record_err;
+    ASSERT_EQ(build_exit, 0) << build_err;
+  }
+
+  // Runs headless Chromium on the page with `fragment` and `action`
+  // (--dump-dom or --screenshot=FILE); returns its stdout.
+  static std::string browse(const std::string& fragment, const std::string& action) {
+    const std::string profile = test_support::temp_dir();
+    const auto r = run("timeout 60 " + shell_quoted(chromium) +
+                       " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
+                       " --disable-background-networking --disable-component-update --disable-sync"
+                       " --window-size=1200,900 --user-data-dir=" + shell_quoted(profile) + " " + action + " " +
+                       shell_quoted("file://" + page + "#" + fragment));
+    run("rm -rf " + shell_quoted(profile));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return r.out;
+  }
+
+  static std::string dir, walk, page, chromium, record_err, build_err;
+  static int record_exit, build_exit;
+};
+std::string Viewer::dir, Viewer::walk, Viewer::page, Viewer::chromium, Viewer::record_err, Viewer::build_err;
+int Viewer::record_exit = -1, Viewer::build_exit = -1;
+
+#define REQUIRE_CHROMIUM()                                                                    \
+  ASSERT_FALSE(chromium.empty()) << "chromium is not installed: the viewer test needs the "  \
+                                    "Debian package chromium (bash .ci/deps.sh installs it)"
+
+TEST_F(Viewer, PageIsSelfContainedAndEmbedsEveryRow) {
+  const std::string html = read_file(page);
+  EXPECT_EQ(html.find("@TRAJECTORY@"), std::string::npos);
+  EXPECT_EQ(html.find("@SOURCE@"), std::string::npos);
+  EXPECT_NE(html.find("<title>Walk viewer: walk.tsv</title>"), std::string::npos);
+  for (const char* external : {"http://", "https://", "<script src", "<link", "<img", "@import"})
+    EXPECT_EQ(html.find(external), std::string::npos) << "page refers to something outside itself: " << external;
+  // Every recorded row is in the page, first and last included.
+  const auto rows = table(read_file(walk));
+  ASSERT_GT(rows.size(), 100u);
+  EXPECT_NE(html.find("\n" + rows[1][0] + "\t"), std::string::npos);
+  EXPECT_NE(html.find("\n" + rows.back()[0] + "\t"), std::string::npos);
+}
+
+TEST_F(Viewer, DrawsTheRobotAtTheTimesTheFragmentAsks) {
+  REQUIRE_CHROMIUM();
+  const auto rows = table(read_file(walk));
+  std::map<std::string, size_t> column;
+  for (size_t i = 0; i < rows[0].size(); ++i) column[rows[0][i]] = i;
+  // Body box edges 0.45 x 0.15 x 0.25 m at the page's 500 px/m.
+  const double side_area = 225.0 * 75.0, top_area = 225.0 * 125.0;
+
+  std::vector<double> body_x;
+  for (const std::string t : {"1.500", "4.500"}) {
+    SCOPED_TRACE("t = " + t);
+    auto probe = probe_fields(browse("t=" + t + "&paused", "--dump-dom"));
+    ASSERT_FALSE(probe.empty()) << "no probe line in the page's DOM";
+    EXPECT_EQ(probe["label"], "t = " + t.substr(0, t.size() - 1) + " s");
+    EXPECT_EQ(probe["t"], t);
+    EXPECT_EQ(probe["playing"], "0");
+    EXPECT_EQ(std::stoul(probe["rows"]), rows.size() - 1);
+    // The camera follows the body: the page's body centre is the recorded one.
+    const std::vector<std::string>* row = nullptr;
+    for (const auto& r : rows)
+      if (r[0] == t) row = &r;
+    ASSERT_NE(row, nullptr) << "no recorded row at t = " << t;
+    for (const char* axis : {"x", "y", "z"})
+      EXPECT_NEAR(std::stod(probe[std::string("body_") + axis]), std::stod((*row)[column[std::string("body_") + axis]]),
+                  1e-5);
+    body_x.push_back(std::stod(probe["body_x"]));
+    // The body's box region is the size the box projects to, and the robot
+    // covers most of it (an almost level box fills its bounding rectangle).
+    const double side = std::stod(probe["side_body_area"]), top = std::stod(probe["top_body_area"]);
+    EXPECT_GT(side, 0.95 * side_area);
+    EXPECT_LT(side, 1.10 * side_area);
+    EXPECT_GT(top, 0.95 * top_area);
+    EXPECT_LT(top, 1.10 * top_area);
+    EXPECT_GT(std::stod(probe["side_body_px"]), 0.9 * side);
+    EXPECT_GT(std::stod(probe["top_body_px"]), 0.9 * top);
+  }
+  // It walked toward -x between the two times.
+  ASSERT_EQ(body_x.size(), 2u);
+  EXPECT_LT(body_x[1], body_x[0] - 0.05);
+}
+
+TEST_F(Viewer, FragmentOutsideTheWalkIsClamped) {
+  REQUIRE_CHROMIUM();
+  const auto rows = table(read_file(walk));
+  auto probe = probe_fields(browse("t=1000&paused", "--dump-dom"));
+  EXPECT_EQ(probe["t"], rows.back()[0]);
+}
+
+uint32_t big_endian(const std::string& bytes, size_t at) {
+  uint32_t v = 0;
+  for (size_t i = 0; i < 4; ++i) v = v << 8 | static_cast<unsigned char>(bytes[at + i]);
+  return v;
+}
+
+TEST_F(Viewer, ScreenshotIsAPictureOfTheWindow) {
+  REQUIRE_CHROMIUM();
+  const std::string shot = dir + "/shot.png";
+  browse("t=3.0&paused", "--screenshot=" + shell_quoted(shot));
+  const std::string png = read_file(shot);
+  ASSERT_GT(png.size(), 24u);
+  EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_EQ(png.substr(12, 4), "IHDR");
+  EXPECT_EQ(big_endian(png, 16), 1200u);
+  EXPECT_EQ(big_endian(png, 20), 900u);
+}
+
+// Each bad input: exit 1, one line naming the file (and line), no page and no
+// temporary file left in the output folder.
+TEST_F(Viewer, BadInputGivesOneLineAndNoPage) {
+  const auto rows = table(read_file(walk));
+  const std::string header = join(rows[0]);
+  std::vector<std::string> no_bumper = rows[0];
+  no_bumper.pop_back();
+  std::vector<std::string> text_cell = rows[2];
+  text_cell[1 + 3 + 3] = "x";  // body_x
+  const struct {
+    std::string name, content, expected;
+  } cases[] = {
+      {"empty.tsv", "", "empty.tsv:1: no header line"},
+      {"header-only.tsv", header + "\n", "header-only.tsv:1: no trajectory rows"},
+      {"no-header.tsv", join(rows[1]) + "\n", "no-header.tsv:1: no header line with t_s"},
+      {"missing-column.tsv", join(no_bumper) + "\n" + join(rows[1]) + "\n",
+       "missing-column.tsv:1: missing column \"bumper_RR\""},
+      {"short-row.tsv", header + "\n" + join(rows[1]) + "\n" + join(std::vector<std::string>(rows[2].begin(), rows[2].begin() + 10)) + "\n",
+       "short-row.tsv:3: 10 fields where the header has"},
+      {"text.tsv", header + "\n" + join(rows[1]) + "\n" + join(text_cell) + "\n",
+       "text.tsv:3: body_x is not a number (near \"x\")"},
+      {"backward.tsv", header + "\n" + join(rows[2]) + "\n" + join(rows[1]) + "\n",
+       "backward.tsv:3: t_s does not increase"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string folder = test_support::temp_dir();
+    const std::string input = folder + "/" + c.name;
+    test_support::write_file(input, c.content);
+    const auto r = run(shell_quoted(script) + " " + shell_quoted(input) + " " + shell_quoted(folder + "/out.html"));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err.rfind(input.substr(0, input.size() - c.name.size()) + c.expected, 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(run("ls -A " + shell_quoted(folder)).out, c.name + "\n");
+    run("rm -rf " + shell_quoted(folder));
+  }
+  const auto missing = run(shell_quoted(script) + " " + shell_quoted(dir + "/absent.tsv") + " " + shell_quoted(dir + "/absent.html"));
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_EQ(missing.err, dir + "/absent.tsv: cannot open (no such file)\n");
+  EXPECT_EQ(run("test -e " + shell_quoted(dir + "/absent.html")).exit_code, 1);
+}
+
+}  // namespace
