@@ -30,6 +30,7 @@ template=$here/viewer.html
 [ -f "$input" ] && [ -r "$input" ] || die "$input: cannot open (not a readable file)"
 [ -r "$template" ] || die "$template: cannot open the page template"
 
+[ ! -d "$output" ] || die "$output: cannot write (it is a folder)"
 out_dir=$(dirname "$output")
 [ -d "$out_dir" ] || die "$output: cannot write (no folder $out_dir)"
 tmp=$(mktemp "$out_dir/.$(basename "$output").XXXXXX") || die "$output: cannot write in $out_dir"
