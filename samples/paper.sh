@@ -116,6 +116,8 @@ film=$(awk -v w="$walk" 'BEGIN { print (w >= 24 ? 12 : 0) }')   # a cycle once t
 "$tools/ode-runner" --controller ellipse --duration "$walk" --record "$out/teacher_walk.tsv" 2> /dev/null
 "$tools/ode-runner" "$shown_net" --duration "$walk" --context-init 0.2 --record "$out/net_walk.tsv" 2> /dev/null
 "$here/lib/figures.sh" "$out" "$film" "$best_run"
+"$here/viewer/make-viewer.sh" "$out/teacher_walk.tsv" "$out/walk_teacher.html"
+"$here/viewer/make-viewer.sh" "$out/net_walk.tsv" "$out/walk_net.html"
 
 log "7. robustness ($robust_trials trials of $robust_walk s per column)"
 selected_nets="" noise_nets=""

@@ -45,6 +45,9 @@ The net shown is \`$best\`.
 
 ![Footfalls](figures/footfalls.png)
 
+Watch the walks (self-contained pages, side and top view, with bumper and joint
+traces): [the teacher](walk_teacher.html), [the net](walk_net.html).
+
 ## Robustness
 
 $(cat "$out/robustness.md")
