@@ -72,16 +72,31 @@ void row_sums(const Block& b, const float* x, float* result) {
   std::copy_n(s, b.units.size(), result);
 }
 
+// The block's first b.prefix positions, from the input units' outputs x.
 template <int L, typename Block>
-void block_sums(const Block& b, const float* out, float* result) {
+void prefix_sums(const Block& b, const float* x, float* result) {
   float s[L] = {};
   const float* w = b.padded.data();
-  for (int src : b.sources) {
-    const float x = out[src];
+  for (int j = 0; j < b.prefix; ++j) {
+    const float v = x[b.prefix_inputs[j]];
+    for (int r = 0; r < L; ++r) s[r] = s[r] + w[r] * v;
+    w += L;
+  }
+  std::copy_n(s, L, result);
+}
+
+// The rest, continuing from the prefix sums `init` (or 0); all L lanes.
+template <int L, typename Block>
+void block_sums(const Block& b, const float* init, const float* out, float* result) {
+  float s[L] = {};
+  if (init) std::copy_n(init, L, s);
+  const float* w = b.padded.data() + static_cast<size_t>(b.prefix) * L;
+  for (size_t j = b.prefix; j < b.sources.size(); ++j) {
+    const float x = out[b.sources[j]];
     for (int r = 0; r < L; ++r) s[r] = s[r] + w[r] * x;
     w += L;
   }
-  std::copy_n(s, b.units.size(), result);
+  std::copy_n(s, L, result);
 }
 
 float quickprop_delta_hidden(float deriv, float acc) {
@@ -204,7 +219,33 @@ void BatchGradient::build(const ElmanNetwork& net) {
   slope_blocks_ = blocks_of<Block>(net, trained_);
   trained_index_.assign(net.unit_count, -1);
   for (size_t i = 0; i < trained_.size(); ++i) trained_index_[trained_[i]] = static_cast<int>(i);
-  size_t widest = 1;
+  std::vector<int> input_index(net.unit_count, -1);
+  for (size_t k = 0; k < net.inputs.size(); ++k) input_index[net.inputs[k]] = static_cast<int>(k);
+  // The leading input sources of a hidden block do not depend on the
+  // recurrence: the sweep sums them for a whole chunk first.
+  inputs_late_ = false;
+  for (Block& b : hidden_blocks_) {
+    b.prefix = 0;
+    b.prefix_inputs.clear();
+    if (b.lanes)
+      while (b.prefix < static_cast<int>(b.sources.size()) && input_index[b.sources[b.prefix]] >= 0)
+        b.prefix_inputs.push_back(input_index[b.sources[b.prefix++]]);
+    for (size_t j = b.prefix; j < b.sources.size(); ++j) inputs_late_ = inputs_late_ || input_index[b.sources[j]] >= 0;
+  }
+  for (int c : net.contexts)
+    for (int l = net.link_begin[c]; l < net.link_begin[c + 1]; ++l)
+      inputs_late_ = inputs_late_ || input_index[net.link_src[l]] >= 0;
+  for (Block& b : slope_blocks_) {
+    b.input_columns.clear();
+    b.unit_columns.clear();
+    for (size_t j = 0; j < b.sources.size(); ++j) {
+      const int src = b.sources[j], k = input_index[src];
+      if (k >= 0) b.input_columns.emplace_back(static_cast<int>(j), k);
+      else b.unit_columns.emplace_back(static_cast<int>(j), src);
+    }
+  }
+  in_out_.resize(net.inputs.size());
+  size_t widest = 16;
   for (const Block& b : hidden_blocks_) widest = std::max(widest, b.units.size());
   sums_.resize(widest);
   widest = 1;
@@ -250,27 +291,49 @@ void BatchGradient::split_inputs(const ElmanNetwork& net) {
 }
 
 void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin,
-                               int end) {
+                          int end) {
   const size_t n = static_cast<size_t>(n_);
+  // What depends on the pattern alone, for the whole chunk: the input
+  // units' outputs in the slope rows, and the hidden sums' input prefixes.
   for (int p = begin; p < end; ++p) {
     const float* in = patterns.input_of(p);
-    for (size_t k = 0; k < net.inputs.size(); ++k) {
-      const int u = net.inputs[k];
-      state.act[u] = in[k];
-      state.out[u] = output(net.out_func[u], in[k]);
+    float* x = in_out_.data();
+    for (size_t k = 0; k < net.inputs.size(); ++k) x[k] = output(net.out_func[net.inputs[k]], in[k]);
+    for (Block& b : hidden_blocks_) {
+      if (!b.prefix) continue;
+      float* pre = b.prefix_sums.data() + static_cast<size_t>(p) * b.lanes;
+      if (b.lanes == 4) prefix_sums<4>(b, x, pre);
+      else if (b.lanes == 8) prefix_sums<8>(b, x, pre);
+      else if (b.lanes == 12) prefix_sums<12>(b, x, pre);
+      else prefix_sums<16>(b, x, pre);
+    }
+    for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
+      float* row = slope_x_[bi].data() + static_cast<size_t>(p) * slope_blocks_[bi].stride;
+      for (const auto& [j, k] : slope_blocks_[bi].input_columns) row[j] = x[k];
+    }
+  }
+  for (int p = begin; p < end; ++p) {
+    if (inputs_late_ || p == n_ - 1) {
+      const float* in = patterns.input_of(p);
+      for (size_t k = 0; k < net.inputs.size(); ++k) {
+        const int u = net.inputs[k];
+        state.act[u] = in[k];
+        state.out[u] = output(net.out_func[u], in[k]);
+      }
     }
     for (const Block& b : hidden_blocks_) {
       const size_t r_count = b.units.size();
       float* s = sums_.data();
+      const float* pre = b.prefix ? b.prefix_sums.data() + static_cast<size_t>(p) * b.lanes : nullptr;
       // Side by side, but each unit's sum still runs over its links in memory order.
       if (b.lanes == 4) {
-        block_sums<4>(b, state.out.data(), s);
+        block_sums<4>(b, pre, state.out.data(), s);
       } else if (b.lanes == 8) {
-        block_sums<8>(b, state.out.data(), s);
+        block_sums<8>(b, pre, state.out.data(), s);
       } else if (b.lanes == 12) {
-        block_sums<12>(b, state.out.data(), s);
+        block_sums<12>(b, pre, state.out.data(), s);
       } else if (b.lanes == 16) {
-        block_sums<16>(b, state.out.data(), s);
+        block_sums<16>(b, pre, state.out.data(), s);
       } else {
         std::fill(s, s + r_count, 0.0f);
         for (size_t j = 0; j < b.sources.size(); ++j) {
@@ -280,8 +343,8 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
         }
       }
       if (fast_ && !b.static_inputs.empty()) {
-        const float* pre = b.pre.data() + static_cast<size_t>(p) * r_count;
-        for (size_t r = 0; r < r_count; ++r) s[r] += pre[r];
+        const float* fast_pre = b.pre.data() + static_cast<size_t>(p) * r_count;
+        for (size_t r = 0; r < r_count; ++r) s[r] += fast_pre[r];
       }
       if (fast_ && b.uniform_tanh) {
         Eigen::Map<Eigen::ArrayXf> v(s, static_cast<Eigen::Index>(r_count));
@@ -294,9 +357,9 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
         continue;
       }
       if (b.uniform_tanh) {
-        // tanh_act's arithmetic, the whole block at once.
+        // tanh_act's arithmetic, the whole block at once (the padding lanes too: they are 0).
         for (size_t r = 0; r < r_count; ++r) s[r] = s[r] + b.bias[r];
-        tanh_exact(s, s, static_cast<int>(r_count));
+        tanh_exact(s, s, b.lanes ? b.lanes : static_cast<int>(r_count));
         for (size_t r = 0; r < r_count; ++r) {
           const int u = b.units[r];
           state.act[u] = state.out[u] = s[r];
@@ -313,11 +376,10 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
       }
     }
     const float* out = state.out.data();
-    // Each slope block's sources as one row per pattern, for the second phase.
+    // The other sources of each slope block, for the second phase.
     for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
-      const std::vector<int>& src = slope_blocks_[bi].sources;
       float* row = slope_x_[bi].data() + static_cast<size_t>(p) * slope_blocks_[bi].stride;
-      for (size_t j = 0; j < src.size(); ++j) row[j] = out[src[j]];
+      for (const auto& [j, src] : slope_blocks_[bi].unit_columns) row[j] = out[src];
     }
     if (identity_contexts_) {
       // Act_Identity/Out_Identity contexts: the net input is the new output.
@@ -489,6 +551,7 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
   delta_.resize(units * n);
   skip_.resize(net.outputs.size() * n);
   e_.resize(n);
+  for (Block& b : hidden_blocks_) b.prefix_sums.resize(b.prefix ? n * b.lanes : 0);
   slope_x_.resize(slope_blocks_.size());
   for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
     Block& b = slope_blocks_[bi];

@@ -15,6 +15,7 @@
 #include <condition_variable>
 #include <mutex>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "lib/elman/network.h"
@@ -63,6 +64,15 @@ class BatchGradient {
     // (the sources, then a constant 1 for the bias, zero-padded to 8).
     int stride = 0;
     std::vector<const float*> delta_rows;  // per unit, into delta_
+    // Slope blocks: which columns are input units' outputs, (column, input
+    // index), and which other units', (column, unit).
+    std::vector<std::pair<int, int>> input_columns, unit_columns;
+    // Hidden blocks, exact mode: the first `prefix` sources are input units
+    // (prefix_inputs: their input indices), summed ahead for a whole chunk
+    // into prefix_sums [pattern][lane].
+    int prefix = 0;
+    std::vector<int> prefix_inputs;
+    std::vector<float> prefix_sums;
   };
   bool fast_;
   std::vector<Block> hidden_blocks_;  // in an order that respects dependencies
@@ -70,6 +80,8 @@ class BatchGradient {
   std::vector<int> trained_;          // hidden (topological) then outputs
   std::vector<int> trained_index_;    // unit -> index in trained_, or -1
   bool identity_contexts_ = false;
+  bool inputs_late_ = false;    // some unit reads an input past the prefixes: the sweep sets the inputs each pattern
+  std::vector<float> in_out_;  // one pattern's input unit outputs
 
   int n_ = 0;
   std::vector<float> out_t_;   // [unit][pattern], output units

@@ -85,9 +85,12 @@ __attribute__((target("avx2"))) int group_avx2(const float* x, float* y, int cou
   const __m128 below = _mm256_cvtpd_ps(_mm256_mul_pd(t, _mm256_set1_pd(1.0 - kMargin)));
   const __m128 above = _mm256_cvtpd_ps(_mm256_mul_pd(t, _mm256_set1_pd(1.0 + kMargin)));
   const __m128 ok = _mm_and_ps(_mm_cmpeq_ps(below, above), _mm_cmpord_ps(xf, xf));
-  // Only the lanes that are done: x may be y, and the others still need x.
   const __m128 done = _mm_and_ps(ok, _mm_castsi128_ps(lanes));
-  _mm_maskstore_ps(y, _mm_castps_si128(done), _mm_or_ps(below, _mm_and_ps(sign, xf)));  // t >= 0: copysign is an or
+  const __m128 value = _mm_or_ps(below, _mm_and_ps(sign, xf));  // t >= 0: copysign is an or
+  // The lanes not done keep x (x may be y, and they still need it). A plain
+  // store where possible: a masked one delays the loads that follow.
+  if (count >= kLanes) _mm_storeu_ps(y, _mm_blendv_ps(xf, value, done));
+  else _mm_maskstore_ps(y, _mm_castps_si128(done), value);
   return ~_mm_movemask_ps(done) & _mm_movemask_ps(_mm_castsi128_ps(lanes));
 }
 
