@@ -41,6 +41,10 @@ std::vector<Block> blocks_of(const ElmanNetwork& net, const std::vector<int>& or
     const size_t r_count = b.units.size(), j_count = b.sources.size();
     for (int u : b.units) b.has_output = b.has_output || net.kind[u] == Kind::Output;
     b.uniform_tanh = true;
+    b.identity_plus_bias = true;
+    for (int u : b.units)
+      b.identity_plus_bias = b.identity_plus_bias && net.kind[u] == Kind::Output &&
+                             net.act_func[u] == ActFunc::IdentityPlusBias && net.out_func[u] == OutFunc::Identity;
     for (int u : b.units) {
       b.bias.push_back(net.bias[u]);
       b.uniform_tanh = b.uniform_tanh && net.act_func[u] == ActFunc::TanH && net.out_func[u] == OutFunc::Identity;
@@ -167,6 +171,44 @@ __attribute__((target("avx2"))) void slope_block_avx2(float* t, int units, int s
   slope_block<Float8>(t, units, stride, delta, x, begin, end);
 }
 
+// out[p] = (((0 + w[0] rows[0][p]) + w[1] rows[1][p]) + ...) for p in begin..end:
+// a sum in the order of the rows, kept in a register, vectorised across patterns.
+template <typename V>
+inline __attribute__((always_inline)) void weighted_rows(const float* const* rows, const float* w, int m, float* out,
+                                                         int begin, int end) {
+  constexpr int W = sizeof(V) / sizeof(float);
+  int p = begin;
+  for (; p + W <= end; p += W) {
+    V a = {};
+    for (int i = 0; i < m; ++i) {
+      V r;
+      std::memcpy(&r, rows[i] + p, sizeof r);
+      a = a + w[i] * r;
+    }
+    std::memcpy(out + p, &a, sizeof a);
+  }
+  for (; p < end; ++p) {
+    float a = 0.0f;
+    for (int i = 0; i < m; ++i) a = a + w[i] * rows[i][p];
+    out[p] = a;
+  }
+}
+
+void weighted_rows_sse(const float* const* rows, const float* w, int m, float* out, int begin, int end) {
+  weighted_rows<Float4>(rows, w, m, out, begin, end);
+}
+
+__attribute__((target("avx2"))) void weighted_rows_avx2(const float* const* rows, const float* w, int m, float* out,
+                                                        int begin, int end) {
+  weighted_rows<Float8>(rows, w, m, out, begin, end);
+}
+
+void exact_weighted_rows(const float* const* rows, const float* w, int m, float* out, int begin, int end) {
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) weighted_rows_avx2(rows, w, m, out, begin, end);
+  else weighted_rows_sse(rows, w, m, out, begin, end);
+}
+
 void exact_slopes(float* t, int units, int stride, const float* const* delta, const float* x, int begin, int end) {
   static const bool avx2 = __builtin_cpu_supports("avx2");
   if (avx2) slope_block_avx2(t, units, stride, delta, x, begin, end);
@@ -245,6 +287,22 @@ void BatchGradient::build(const ElmanNetwork& net) {
     }
   }
   in_out_.resize(net.inputs.size());
+  inputs_identity_ = true;
+  for (int u : net.inputs) inputs_identity_ = inputs_identity_ && net.out_func[u] == OutFunc::Identity;
+  // Each hidden unit's error from the outputs: one link per (output, hidden)
+  // pair, taken last output first as the per-pattern loop does.
+  back_.assign(net.hidden.size(), {});
+  std::vector<int> hidden_index(net.unit_count, -1);
+  for (size_t i = 0; i < net.hidden.size(); ++i) hidden_index[net.hidden[i]] = static_cast<int>(i);
+  for (int k = static_cast<int>(net.outputs.size()) - 1; k >= 0; --k) {
+    const int o = net.outputs[k];
+    for (int l = net.link_begin[o]; l < net.link_begin[o + 1]; ++l)
+      if (hidden_index[net.link_src[l]] >= 0) {
+        Back& back = back_[hidden_index[net.link_src[l]]];
+        back.w.push_back(net.weight[l]);
+        back.outputs.push_back(o);
+      }
+  }
   size_t widest = 16;
   for (const Block& b : hidden_blocks_) widest = std::max(widest, b.units.size());
   sums_.resize(widest);
@@ -297,8 +355,11 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
   // units' outputs in the slope rows, and the hidden sums' input prefixes.
   for (int p = begin; p < end; ++p) {
     const float* in = patterns.input_of(p);
-    float* x = in_out_.data();
-    for (size_t k = 0; k < net.inputs.size(); ++k) x[k] = output(net.out_func[net.inputs[k]], in[k]);
+    const float* x = in;
+    if (!inputs_identity_) {
+      for (size_t k = 0; k < net.inputs.size(); ++k) in_out_[k] = output(net.out_func[net.inputs[k]], in[k]);
+      x = in_out_.data();
+    }
     for (Block& b : hidden_blocks_) {
       if (!b.prefix) continue;
       float* pre = b.prefix_sums.data() + static_cast<size_t>(p) * b.lanes;
@@ -422,6 +483,18 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
         for (size_t j = 0; j < j_count; ++j)
           for (size_t r = 0; r < r_count; ++r) s[r] = s[r] + b.w[j * r_count + r] * x[j];
       }
+      if (b.identity_plus_bias) {
+        for (size_t r = 0; r < r_count; ++r) {
+          const int o = b.units[r];
+          const float a = s[r] + b.bias[r];
+          out_t_[o * n + p] = a;
+          deriv_[o * n + p] = 1.0f;
+        }
+        if (p == n_ - 1)
+          for (size_t r = 0; r < r_count; ++r)
+            last_output_act_[trained_index_[b.units[r]] - net.hidden.size()] = s[r] + b.bias[r];
+        continue;
+      }
       for (size_t r = 0; r < r_count; ++r) {
         const int o = b.units[r];
         if (net.kind[o] != Kind::Output) continue;
@@ -437,19 +510,35 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
   bool any_skip = false;
   for (int k = static_cast<int>(net.outputs.size()) - 1; k >= 0; --k) {
     const int o = net.outputs[k];
+    const float* target = patterns.target.data() + k;
+    const size_t t_stride = static_cast<size_t>(patterns.outputs);
+    const float* out = out_t_.data() + o * n;
+    const float* deriv = deriv_.data() + o * n;
+    float* delta = delta_.data() + o * n;
+    unsigned char* skip = skip_.data() + k * n;
+    // Branch-free (a skipped pattern's delta is never read), so it vectorises.
+    bool any = false;
     for (int p = begin; p < end; ++p) {
-      const float d = patterns.target_of(p)[k] - out_t_[o * n + p];
-      const bool skip = std::fabs(d) <= dmax;
-      skip_[k * n + p] = skip;
-      any_skip = any_skip || skip;
-      if (skip) continue;
-      e_[p] = e_[p] + d * d;
-      const float deriv = deriv_[o * n + p];
-      delta_[o * n + p] = quickprop ? static_cast<float>(d * (static_cast<double>(deriv) + 0.1)) : d * deriv;
+      const float d = target[p * t_stride] - out[p];
+      const bool in_tolerance = std::fabs(d) <= dmax;
+      skip[p] = in_tolerance;
+      any = any | in_tolerance;
+      const float e = e_[p] + d * d;
+      e_[p] = in_tolerance ? e_[p] : e;
+      delta[p] = quickprop ? static_cast<float>(d * (static_cast<double>(deriv[p]) + 0.1)) : d * deriv[p];
     }
+    any_skip = any_skip || any;
   }
-  for (int h : net.hidden) std::fill(acc_.begin() + h * n + begin, acc_.begin() + h * n + end, 0.0f);
-  for (int k = static_cast<int>(net.outputs.size()) - 1; k >= 0; --k) {
+  if (!any_skip) {
+    for (size_t i = 0; i < net.hidden.size(); ++i) {
+      const Back& back = back_[i];
+      exact_weighted_rows(back.rows.data(), back.w.data(), static_cast<int>(back.w.size()),
+                          acc_.data() + net.hidden[i] * n, begin, end);
+    }
+  } else {
+    for (int h : net.hidden) std::fill(acc_.begin() + h * n + begin, acc_.begin() + h * n + end, 0.0f);
+  }
+  for (int k = any_skip ? static_cast<int>(net.outputs.size()) - 1 : -1; k >= 0; --k) {
     const int o = net.outputs[k];
     const float* delta = delta_.data() + o * n;
     const unsigned char* skip = skip_.data() + k * n;
@@ -552,6 +641,10 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
   skip_.resize(net.outputs.size() * n);
   e_.resize(n);
   for (Block& b : hidden_blocks_) b.prefix_sums.resize(b.prefix ? n * b.lanes : 0);
+  for (Back& back : back_) {
+    back.rows.clear();
+    for (int o : back.outputs) back.rows.push_back(delta_.data() + o * n);
+  }
   slope_x_.resize(slope_blocks_.size());
   for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
     Block& b = slope_blocks_[bi];

@@ -60,6 +60,7 @@ class BatchGradient {
     Eigen::MatrixXf pre;         // units × patterns
     bool uniform_tanh = false;  // all Act_TanH with Out_Identity: the block's tanh at once
     bool has_output = false;
+    bool identity_plus_bias = false;  // all outputs with Act_IdentityPlusBias, Out_Identity
     // Slope blocks: the row length of slope_x_ and of the block's tiles_
     // (the sources, then a constant 1 for the bias, zero-padded to 8).
     int stride = 0;
@@ -82,6 +83,15 @@ class BatchGradient {
   bool identity_contexts_ = false;
   bool inputs_late_ = false;    // some unit reads an input past the prefixes: the sweep sets the inputs each pattern
   std::vector<float> in_out_;  // one pattern's input unit outputs
+  bool inputs_identity_ = false;  // all inputs Out_Identity: their outputs are the pattern
+  // Per hidden unit (net.hidden order): the links from it into the outputs,
+  // last output first, and those outputs' delta_ rows.
+  struct Back {
+    std::vector<float> w;
+    std::vector<int> outputs;
+    std::vector<const float*> rows;
+  };
+  std::vector<Back> back_;
 
   int n_ = 0;
   std::vector<float> out_t_;   // [unit][pattern], output units
