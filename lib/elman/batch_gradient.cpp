@@ -62,9 +62,9 @@ std::vector<Block> blocks_of(const ElmanNetwork& net, const std::vector<int>& or
   return blocks;
 }
 
-// The sums of a block of at most L units, kept in registers; lanes beyond
-// the block's units carry zero weights and are not used.
-// The same for sources already laid out in one row.
+// The sums of a block of at most L units, kept in registers, from sources
+// laid out in one row; lanes beyond the block's units carry zero weights and
+// come out 0. All L lanes are written.
 template <int L, typename Block>
 void row_sums(const Block& b, const float* x, float* result) {
   float s[L] = {};
@@ -73,30 +73,16 @@ void row_sums(const Block& b, const float* x, float* result) {
     for (int r = 0; r < L; ++r) s[r] = s[r] + w[r] * x[j];
     w += L;
   }
-  std::copy_n(s, b.units.size(), result);
-}
-
-// The block's first b.prefix positions, from the input units' outputs x.
-template <int L, typename Block>
-void prefix_sums(const Block& b, const float* x, float* result) {
-  float s[L] = {};
-  const float* w = b.padded.data();
-  for (int j = 0; j < b.prefix; ++j) {
-    const float v = x[b.prefix_inputs[j]];
-    for (int r = 0; r < L; ++r) s[r] = s[r] + w[r] * v;
-    w += L;
-  }
   std::copy_n(s, L, result);
 }
 
-// The rest, continuing from the prefix sums `init` (or 0); all L lanes.
+// The same, gathering the sources from the units' outputs.
 template <int L, typename Block>
-void block_sums(const Block& b, const float* init, const float* out, float* result) {
+void block_sums(const Block& b, const float* out, float* result) {
   float s[L] = {};
-  if (init) std::copy_n(init, L, s);
-  const float* w = b.padded.data() + static_cast<size_t>(b.prefix) * L;
-  for (size_t j = b.prefix; j < b.sources.size(); ++j) {
-    const float x = out[b.sources[j]];
+  const float* w = b.padded.data();
+  for (int src : b.sources) {
+    const float x = out[src];
     for (int r = 0; r < L; ++r) s[r] = s[r] + w[r] * x;
     w += L;
   }
@@ -261,22 +247,34 @@ void BatchGradient::build(const ElmanNetwork& net) {
   slope_blocks_ = blocks_of<Block>(net, trained_);
   trained_index_.assign(net.unit_count, -1);
   for (size_t i = 0; i < trained_.size(); ++i) trained_index_[trained_[i]] = static_cast<int>(i);
+  identity_contexts_ = true;
+  for (int c : net.contexts)
+    identity_contexts_ = identity_contexts_ && net.act_func[c] == ActFunc::Identity && net.out_func[c] == OutFunc::Identity;
   std::vector<int> input_index(net.unit_count, -1);
   for (size_t k = 0; k < net.inputs.size(); ++k) input_index[net.inputs[k]] = static_cast<int>(k);
-  // The leading input sources of a hidden block do not depend on the
-  // recurrence: the sweep sums them for a whole chunk first.
-  inputs_late_ = false;
-  for (Block& b : hidden_blocks_) {
-    b.prefix = 0;
-    b.prefix_inputs.clear();
-    if (b.lanes)
-      while (b.prefix < static_cast<int>(b.sources.size()) && input_index[b.sources[b.prefix]] >= 0)
-        b.prefix_inputs.push_back(input_index[b.sources[b.prefix++]]);
-    for (size_t j = b.prefix; j < b.sources.size(); ++j) inputs_late_ = inputs_late_ || input_index[b.sources[j]] >= 0;
+  // A hidden block whose units and sources are those of a slope block sums
+  // from that block's rows (first in both lists: hidden units come first).
+  inputs_in_state_ = false;
+  for (size_t i = 0; i < hidden_blocks_.size(); ++i) {
+    Block& b = hidden_blocks_[i];
+    const bool same = !fast_ && b.lanes && i < slope_blocks_.size() && slope_blocks_[i].units == b.units &&
+                      slope_blocks_[i].sources == b.sources;
+    b.row_block = same ? static_cast<int>(i) : -1;
+    if (same) slope_blocks_[i].hidden_row = true;
+    if (!same)
+      for (int src : b.sources) inputs_in_state_ = inputs_in_state_ || input_index[src] >= 0;
   }
   for (int c : net.contexts)
     for (int l = net.link_begin[c]; l < net.link_begin[c + 1]; ++l)
-      inputs_late_ = inputs_late_ || input_index[net.link_src[l]] >= 0;
+      inputs_in_state_ = inputs_in_state_ || input_index[net.link_src[l]] >= 0;
+  single_contexts_.clear();
+  if (identity_contexts_) {
+    bool single = true;
+    for (int c : net.contexts) single = single && net.link_begin[c + 1] - net.link_begin[c] == 1;
+    if (single)
+      for (int c : net.contexts)
+        single_contexts_.push_back({c, net.link_src[net.link_begin[c]], net.weight[net.link_begin[c]]});
+  }
   for (Block& b : slope_blocks_) {
     b.input_columns.clear();
     b.unit_columns.clear();
@@ -309,9 +307,6 @@ void BatchGradient::build(const ElmanNetwork& net) {
   widest = 1;
   for (const Block& b : slope_blocks_) widest = std::max(widest, b.units.size());
   finish_sums_.resize(widest);
-  identity_contexts_ = true;
-  for (int c : net.contexts)
-    identity_contexts_ = identity_contexts_ && net.act_func[c] == ActFunc::Identity && net.out_func[c] == OutFunc::Identity;
 }
 
 // Fast mode: the input units' part of each hidden sum depends on the
@@ -351,8 +346,7 @@ void BatchGradient::split_inputs(const ElmanNetwork& net) {
 void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin,
                           int end) {
   const size_t n = static_cast<size_t>(n_);
-  // What depends on the pattern alone, for the whole chunk: the input
-  // units' outputs in the slope rows, and the hidden sums' input prefixes.
+  // The input units' outputs in the slope rows, for the whole chunk.
   for (int p = begin; p < end; ++p) {
     const float* in = patterns.input_of(p);
     const float* x = in;
@@ -360,21 +354,18 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
       for (size_t k = 0; k < net.inputs.size(); ++k) in_out_[k] = output(net.out_func[net.inputs[k]], in[k]);
       x = in_out_.data();
     }
-    for (Block& b : hidden_blocks_) {
-      if (!b.prefix) continue;
-      float* pre = b.prefix_sums.data() + static_cast<size_t>(p) * b.lanes;
-      if (b.lanes == 4) prefix_sums<4>(b, x, pre);
-      else if (b.lanes == 8) prefix_sums<8>(b, x, pre);
-      else if (b.lanes == 12) prefix_sums<12>(b, x, pre);
-      else prefix_sums<16>(b, x, pre);
-    }
     for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
       float* row = slope_x_[bi].data() + static_cast<size_t>(p) * slope_blocks_[bi].stride;
       for (const auto& [j, k] : slope_blocks_[bi].input_columns) row[j] = x[k];
     }
   }
+  auto fill_row = [&](size_t bi, int p) {
+    float* row = slope_x_[bi].data() + static_cast<size_t>(p) * slope_blocks_[bi].stride;
+    for (const auto& [j, src] : slope_blocks_[bi].unit_columns) row[j] = state.out[src];
+    return row;
+  };
   for (int p = begin; p < end; ++p) {
-    if (inputs_late_ || p == n_ - 1) {
+    if (inputs_in_state_ || p == n_ - 1) {
       const float* in = patterns.input_of(p);
       for (size_t k = 0; k < net.inputs.size(); ++k) {
         const int u = net.inputs[k];
@@ -385,16 +376,21 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
     for (const Block& b : hidden_blocks_) {
       const size_t r_count = b.units.size();
       float* s = sums_.data();
-      const float* pre = b.prefix ? b.prefix_sums.data() + static_cast<size_t>(p) * b.lanes : nullptr;
       // Side by side, but each unit's sum still runs over its links in memory order.
-      if (b.lanes == 4) {
-        block_sums<4>(b, pre, state.out.data(), s);
+      if (b.row_block >= 0) {
+        const float* row = fill_row(static_cast<size_t>(b.row_block), p);
+        if (b.lanes == 4) row_sums<4>(b, row, s);
+        else if (b.lanes == 8) row_sums<8>(b, row, s);
+        else if (b.lanes == 12) row_sums<12>(b, row, s);
+        else row_sums<16>(b, row, s);
+      } else if (b.lanes == 4) {
+        block_sums<4>(b, state.out.data(), s);
       } else if (b.lanes == 8) {
-        block_sums<8>(b, pre, state.out.data(), s);
+        block_sums<8>(b, state.out.data(), s);
       } else if (b.lanes == 12) {
-        block_sums<12>(b, pre, state.out.data(), s);
+        block_sums<12>(b, state.out.data(), s);
       } else if (b.lanes == 16) {
-        block_sums<16>(b, pre, state.out.data(), s);
+        block_sums<16>(b, state.out.data(), s);
       } else {
         std::fill(s, s + r_count, 0.0f);
         for (size_t j = 0; j < b.sources.size(); ++j) {
@@ -404,18 +400,8 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
         }
       }
       if (fast_ && !b.static_inputs.empty()) {
-        const float* fast_pre = b.pre.data() + static_cast<size_t>(p) * r_count;
-        for (size_t r = 0; r < r_count; ++r) s[r] += fast_pre[r];
-      }
-      if (fast_ && b.uniform_tanh) {
-        Eigen::Map<Eigen::ArrayXf> v(s, static_cast<Eigen::Index>(r_count));
-        v = (v + Eigen::Map<const Eigen::ArrayXf>(b.bias.data(), v.size())).tanh();
-        for (size_t r = 0; r < r_count; ++r) {
-          const int u = b.units[r];
-          state.act[u] = state.out[u] = s[r];
-          deriv_[u * n + p] = 1.0f - s[r] * s[r];
-        }
-        continue;
+        const float* pre = b.pre.data() + static_cast<size_t>(p) * r_count;
+        for (size_t r = 0; r < r_count; ++r) s[r] += pre[r];
       }
       if (b.uniform_tanh) {
         // tanh_act's arithmetic, the whole block at once (the padding lanes too: they are 0).
@@ -436,13 +422,12 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
         deriv_[u * n + p] = derivative(net.act_func[u], a);
       }
     }
-    const float* out = state.out.data();
-    // The other sources of each slope block, for the second phase.
-    for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
-      float* row = slope_x_[bi].data() + static_cast<size_t>(p) * slope_blocks_[bi].stride;
-      for (const auto& [j, src] : slope_blocks_[bi].unit_columns) row[j] = out[src];
-    }
-    if (identity_contexts_) {
+    // The other slope rows' sources, for the second phase.
+    for (size_t bi = 0; bi < slope_blocks_.size(); ++bi)
+      if (!slope_blocks_[bi].hidden_row) fill_row(bi, p);
+    if (!single_contexts_.empty()) {
+      for (const SingleContext& c : single_contexts_) state.act[c.unit] = state.out[c.unit] = 0.0f + c.w * state.out[c.src];
+    } else if (identity_contexts_) {
       // Act_Identity/Out_Identity contexts: the net input is the new output.
       float* act = state.act.data();
       float* outw = state.out.data();
@@ -640,7 +625,6 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
   delta_.resize(units * n);
   skip_.resize(net.outputs.size() * n);
   e_.resize(n);
-  for (Block& b : hidden_blocks_) b.prefix_sums.resize(b.prefix ? n * b.lanes : 0);
   for (Back& back : back_) {
     back.rows.clear();
     for (int o : back.outputs) back.rows.push_back(delta_.data() + o * n);

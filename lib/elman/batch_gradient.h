@@ -68,12 +68,8 @@ class BatchGradient {
     // Slope blocks: which columns are input units' outputs, (column, input
     // index), and which other units', (column, unit).
     std::vector<std::pair<int, int>> input_columns, unit_columns;
-    // Hidden blocks, exact mode: the first `prefix` sources are input units
-    // (prefix_inputs: their input indices), summed ahead for a whole chunk
-    // into prefix_sums [pattern][lane].
-    int prefix = 0;
-    std::vector<int> prefix_inputs;
-    std::vector<float> prefix_sums;
+    int row_block = -1;      // hidden blocks: the slope block whose rows hold its sources, or -1
+    bool hidden_row = false;  // slope blocks: some hidden block sums from these rows
   };
   bool fast_;
   std::vector<Block> hidden_blocks_;  // in an order that respects dependencies
@@ -81,7 +77,13 @@ class BatchGradient {
   std::vector<int> trained_;          // hidden (topological) then outputs
   std::vector<int> trained_index_;    // unit -> index in trained_, or -1
   bool identity_contexts_ = false;
-  bool inputs_late_ = false;    // some unit reads an input past the prefixes: the sweep sets the inputs each pattern
+  bool inputs_in_state_ = false;  // some unit reads the inputs from NetState: the sweep sets them each pattern
+  // Act_Identity/Out_Identity contexts with one link each.
+  struct SingleContext {
+    int unit, src;
+    float w;
+  };
+  std::vector<SingleContext> single_contexts_;
   std::vector<float> in_out_;  // one pattern's input unit outputs
   bool inputs_identity_ = false;  // all inputs Out_Identity: their outputs are the pattern
   // Per hidden unit (net.hidden order): the links from it into the outputs,
