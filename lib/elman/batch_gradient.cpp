@@ -65,28 +65,70 @@ std::vector<Block> blocks_of(const ElmanNetwork& net, const std::vector<int>& or
 // The sums of a block of at most L units, kept in registers, from sources
 // laid out in one row; lanes beyond the block's units carry zero weights and
 // come out 0. All L lanes are written.
+using Float4 = float __attribute__((vector_size(16)));
+using Float8 = float __attribute__((vector_size(32)));
+
+// L/4 vectors of four lanes: plain IEEE float lanes, each s = s + w * x.
 template <int L, typename Block>
 void row_sums(const Block& b, const float* x, float* result) {
-  float s[L] = {};
+  constexpr int V = L / 4;
+  Float4 s[V] = {};
   const float* w = b.padded.data();
   for (size_t j = 0; j < b.sources.size(); ++j) {
-    for (int r = 0; r < L; ++r) s[r] = s[r] + w[r] * x[j];
+    const float v = x[j];
+    for (int i = 0; i < V; ++i) {
+      Float4 wi;
+      std::memcpy(&wi, w + 4 * i, sizeof wi);
+      s[i] = s[i] + wi * v;
+    }
     w += L;
   }
-  std::copy_n(s, L, result);
+  std::memcpy(result, s, sizeof s);
 }
 
 // The same, gathering the sources from the units' outputs.
 template <int L, typename Block>
 void block_sums(const Block& b, const float* out, float* result) {
-  float s[L] = {};
+  constexpr int V = L / 4;
+  Float4 s[V] = {};
   const float* w = b.padded.data();
   for (int src : b.sources) {
-    const float x = out[src];
-    for (int r = 0; r < L; ++r) s[r] = s[r] + w[r] * x;
+    const float v = out[src];
+    for (int i = 0; i < V; ++i) {
+      Float4 wi;
+      std::memcpy(&wi, w + 4 * i, sizeof wi);
+      s[i] = s[i] + wi * v;
+    }
     w += L;
   }
-  std::copy_n(s, L, result);
+  std::memcpy(result, s, sizeof s);
+}
+
+// Column j takes source `source`: extends the last run if both continue it.
+void add_to_runs(std::vector<ColumnRun>& runs, int column, int source) {
+  if (!runs.empty()) {
+    ColumnRun& r = runs.back();
+    if (r.column + r.length == column) {
+      if (r.length == 1 && (source == r.source + 1 || source == r.source - 1)) r.step = source - r.source;
+      if (source == r.source + r.step * r.length) {
+        ++r.length;
+        return;
+      }
+    }
+  }
+  runs.push_back({column, source, 1, 1});
+}
+
+void copy_runs(const std::vector<ColumnRun>& runs, const float* from, float* row) {
+  for (const ColumnRun& r : runs) {
+    const float* f = from + r.source;
+    float* t = row + r.column;
+    if (r.step == 1) {
+      for (int i = 0; i < r.length; ++i) t[i] = f[i];
+    } else {
+      for (int i = 0; i < r.length; ++i) t[i] = f[-i];
+    }
+  }
 }
 
 float quickprop_delta_hidden(float deriv, float acc) {
@@ -142,9 +184,6 @@ inline __attribute__((always_inline)) void slope_block(float* t, int units, int 
     default: break;
   }
 }
-
-using Float4 = float __attribute__((vector_size(16)));
-using Float8 = float __attribute__((vector_size(32)));
 
 void slope_block_sse(float* t, int units, int stride, const float* const* delta, const float* x, int begin,
                      int end) {
@@ -267,21 +306,27 @@ void BatchGradient::build(const ElmanNetwork& net) {
   for (int c : net.contexts)
     for (int l = net.link_begin[c]; l < net.link_begin[c + 1]; ++l)
       inputs_in_state_ = inputs_in_state_ || input_index[net.link_src[l]] >= 0;
-  single_contexts_.clear();
+  small_contexts_.clear();
   if (identity_contexts_) {
-    bool single = true;
-    for (int c : net.contexts) single = single && net.link_begin[c + 1] - net.link_begin[c] == 1;
-    if (single)
-      for (int c : net.contexts)
-        single_contexts_.push_back({c, net.link_src[net.link_begin[c]], net.weight[net.link_begin[c]]});
+    bool small = true;
+    for (int c : net.contexts) {
+      const int links = net.link_begin[c + 1] - net.link_begin[c];
+      small = small && (links == 1 || links == 2);
+    }
+    if (small)
+      for (int c : net.contexts) {
+        const int l = net.link_begin[c];
+        SmallContext sc{c, net.link_begin[c + 1] - l, {net.link_src[l], net.link_src[l]}, {net.weight[l], 0.0f}};
+        if (sc.links == 2) sc.src[1] = net.link_src[l + 1], sc.w[1] = net.weight[l + 1];
+        small_contexts_.push_back(sc);
+      }
   }
   for (Block& b : slope_blocks_) {
     b.input_columns.clear();
     b.unit_columns.clear();
     for (size_t j = 0; j < b.sources.size(); ++j) {
       const int src = b.sources[j], k = input_index[src];
-      if (k >= 0) b.input_columns.emplace_back(static_cast<int>(j), k);
-      else b.unit_columns.emplace_back(static_cast<int>(j), src);
+      add_to_runs(k >= 0 ? b.input_columns : b.unit_columns, static_cast<int>(j), k >= 0 ? k : src);
     }
   }
   in_out_.resize(net.inputs.size());
@@ -356,12 +401,12 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
     }
     for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
       float* row = slope_x_[bi].data() + static_cast<size_t>(p) * slope_blocks_[bi].stride;
-      for (const auto& [j, k] : slope_blocks_[bi].input_columns) row[j] = x[k];
+      copy_runs(slope_blocks_[bi].input_columns, x, row);
     }
   }
   auto fill_row = [&](size_t bi, int p) {
     float* row = slope_x_[bi].data() + static_cast<size_t>(p) * slope_blocks_[bi].stride;
-    for (const auto& [j, src] : slope_blocks_[bi].unit_columns) row[j] = state.out[src];
+    copy_runs(slope_blocks_[bi].unit_columns, state.out.data(), row);
     return row;
   };
   for (int p = begin; p < end; ++p) {
@@ -425,8 +470,13 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
     // The other slope rows' sources, for the second phase.
     for (size_t bi = 0; bi < slope_blocks_.size(); ++bi)
       if (!slope_blocks_[bi].hidden_row) fill_row(bi, p);
-    if (!single_contexts_.empty()) {
-      for (const SingleContext& c : single_contexts_) state.act[c.unit] = state.out[c.unit] = 0.0f + c.w * state.out[c.src];
+    if (!small_contexts_.empty()) {
+      float* out = state.out.data();
+      for (const SmallContext& c : small_contexts_) {
+        float sum = 0.0f + c.w[0] * out[c.src[0]];
+        if (c.links == 2) sum = sum + c.w[1] * out[c.src[1]];
+        state.act[c.unit] = out[c.unit] = sum;
+      }
     } else if (identity_contexts_) {
       // Act_Identity/Out_Identity contexts: the net input is the new output.
       float* act = state.act.data();

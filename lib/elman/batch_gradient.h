@@ -15,13 +15,18 @@
 #include <condition_variable>
 #include <mutex>
 #include <thread>
-#include <utility>
 #include <vector>
 
 #include "lib/elman/network.h"
 #include "lib/elman/training.h"
 
 namespace elman {
+
+// Columns column .. column+length-1 of a row take sources source,
+// source+step, ... (step 1 or -1: SNNS's memory order is often descending).
+struct ColumnRun {
+  int column, source, length, step;
+};
 
 class BatchGradient {
  public:
@@ -65,9 +70,9 @@ class BatchGradient {
     // (the sources, then a constant 1 for the bias, zero-padded to 8).
     int stride = 0;
     std::vector<const float*> delta_rows;  // per unit, into delta_
-    // Slope blocks: which columns are input units' outputs, (column, input
-    // index), and which other units', (column, unit).
-    std::vector<std::pair<int, int>> input_columns, unit_columns;
+    // Slope blocks: which columns are input units' outputs (source: the
+    // input index) and which other units' (source: the unit).
+    std::vector<ColumnRun> input_columns, unit_columns;
     int row_block = -1;      // hidden blocks: the slope block whose rows hold its sources, or -1
     bool hidden_row = false;  // slope blocks: some hidden block sums from these rows
   };
@@ -78,12 +83,14 @@ class BatchGradient {
   std::vector<int> trained_index_;    // unit -> index in trained_, or -1
   bool identity_contexts_ = false;
   bool inputs_in_state_ = false;  // some unit reads the inputs from NetState: the sweep sets them each pattern
-  // Act_Identity/Out_Identity contexts with one link each.
-  struct SingleContext {
-    int unit, src;
-    float w;
+  // Act_Identity/Out_Identity contexts with one or two links each (an
+  // Elman context: its hidden unit and itself).
+  struct SmallContext {
+    int unit, links;
+    int src[2];
+    float w[2];
   };
-  std::vector<SingleContext> single_contexts_;
+  std::vector<SmallContext> small_contexts_;
   std::vector<float> in_out_;  // one pattern's input unit outputs
   bool inputs_identity_ = false;  // all inputs Out_Identity: their outputs are the pattern
   // Per hidden unit (net.hidden order): the links from it into the outputs,
