@@ -455,7 +455,7 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
         for (size_t r = 0; r < r_count; ++r) {
           const int u = b.units[r];
           state.act[u] = state.out[u] = s[r];
-          deriv_[u * n + p] = derivative(ActFunc::TanH, s[r]);
+          deriv_[u * n + p] = s[r];  // the activation: finish() turns it into the derivative
         }
         continue;
       }
@@ -587,6 +587,14 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
       } else {
         for (int p = begin; p < end; ++p) acc[p] = acc[p] + w * delta[p];
       }
+    }
+  }
+  // The sweep left TanH blocks' activations in deriv_.
+  for (const Block& b : hidden_blocks_) {
+    if (!b.uniform_tanh) continue;
+    for (int u : b.units) {
+      float* d = deriv_.data() + u * n;
+      for (int p = begin; p < end; ++p) d[p] = derivative(ActFunc::TanH, d[p]);
     }
   }
   for (auto it = net.hidden.rbegin(); it != net.hidden.rend(); ++it) {

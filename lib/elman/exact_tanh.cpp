@@ -14,6 +14,7 @@ constexpr double kMargin = 1e-13;  // 40 times the approximation's error bound
 constexpr double kGrid = 32.0;     // table steps per unit
 constexpr double kLimit = 20.0;    // tanh rounds to 1.0f long before 20
 constexpr int kTable = static_cast<int>(kLimit * kGrid) + 1;
+constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52
 
 // tanh at the grid points, from libm (within 2 ulp).
 const std::array<double, kTable>& table() {
@@ -71,16 +72,21 @@ __attribute__((target("avx2"))) int group_avx2(const float* x, float* y, int cou
   const __m128 sign = _mm_set1_ps(-0.0f);
   const __m256d v = _mm256_cvtps_pd(_mm_andnot_ps(sign, xf));
   const __m256d a = _mm256_min_pd(v, _mm256_set1_pd(kLimit));  // NaN -> kLimit (caught below)
-  const __m128i k = _mm256_cvttpd_epi32(_mm256_add_pd(_mm256_mul_pd(a, _mm256_set1_pd(kGrid)), _mm256_set1_pd(0.5)));
-  const __m256d l = _mm256_sub_pd(a, _mm256_mul_pd(_mm256_cvtepi32_pd(k), _mm256_set1_pd(1.0 / kGrid)));
+  // Rounded to the grid by adding 1.5 * 2^52 (the integer k lands in the low
+  // bits): shorter than converting to int and back.
+  const __m256d magic = _mm256_set1_pd(kRound);
+  const __m256d shifted = _mm256_add_pd(_mm256_mul_pd(a, _mm256_set1_pd(kGrid)), magic);
+  const __m256i k = _mm256_sub_epi64(_mm256_castpd_si256(shifted), _mm256_castpd_si256(magic));
+  const __m256d l = _mm256_sub_pd(a, _mm256_mul_pd(_mm256_sub_pd(shifted, magic), _mm256_set1_pd(1.0 / kGrid)));
   const __m256d l2 = _mm256_mul_pd(l, l);
-  __m256d q = _mm256_set1_pd(kC9);
-  q = _mm256_add_pd(_mm256_mul_pd(q, l2), _mm256_set1_pd(kC7));
-  q = _mm256_add_pd(_mm256_mul_pd(q, l2), _mm256_set1_pd(kC5));
-  q = _mm256_add_pd(_mm256_mul_pd(q, l2), _mm256_set1_pd(kC3));
+  // The series by Estrin's scheme (shorter dependency chain than Horner's).
+  const __m256d l4 = _mm256_mul_pd(l2, l2);
+  const __m256d lo = _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(kC5), l2), _mm256_set1_pd(kC3));
+  const __m256d hi = _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(kC9), l2), _mm256_set1_pd(kC7));
+  const __m256d q = _mm256_add_pd(lo, _mm256_mul_pd(hi, l4));
   const __m256d u = _mm256_add_pd(l, _mm256_mul_pd(l, _mm256_mul_pd(l2, q)));
   const __m256d all = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
-  const __m256d h = _mm256_mask_i32gather_pd(_mm256_setzero_pd(), table().data(), k, all, 8);
+  const __m256d h = _mm256_mask_i64gather_pd(_mm256_setzero_pd(), table().data(), k, all, 8);
   const __m256d t = _mm256_div_pd(_mm256_add_pd(h, u), _mm256_add_pd(_mm256_set1_pd(1.0), _mm256_mul_pd(h, u)));
   const __m128 below = _mm256_cvtpd_ps(_mm256_mul_pd(t, _mm256_set1_pd(1.0 - kMargin)));
   const __m128 above = _mm256_cvtpd_ps(_mm256_mul_pd(t, _mm256_set1_pd(1.0 + kMargin)));
