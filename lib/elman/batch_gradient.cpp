@@ -326,7 +326,8 @@ void BatchGradient::build(const ElmanNetwork& net) {
     b.unit_columns.clear();
     for (size_t j = 0; j < b.sources.size(); ++j) {
       const int src = b.sources[j], k = input_index[src];
-      add_to_runs(k >= 0 ? b.input_columns : b.unit_columns, static_cast<int>(j), k >= 0 ? k : src);
+      if (k >= 0) add_to_runs(b.input_columns, static_cast<int>(j), k);
+      else b.unit_columns.emplace_back(static_cast<int>(j), src);
     }
   }
   in_out_.resize(net.inputs.size());
@@ -406,7 +407,9 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
   }
   auto fill_row = [&](size_t bi, int p) {
     float* row = slope_x_[bi].data() + static_cast<size_t>(p) * slope_blocks_[bi].stride;
-    copy_runs(slope_blocks_[bi].unit_columns, state.out.data(), row);
+    // One float at a time: these outputs were just stored one at a time, and
+    // a vector load of them would wait for the stores to complete.
+    for (const auto& [j, src] : slope_blocks_[bi].unit_columns) row[j] = state.out[src];
     return row;
   };
   for (int p = begin; p < end; ++p) {

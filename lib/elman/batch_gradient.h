@@ -15,6 +15,7 @@
 #include <condition_variable>
 #include <mutex>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "lib/elman/network.h"
@@ -71,8 +72,9 @@ class BatchGradient {
     int stride = 0;
     std::vector<const float*> delta_rows;  // per unit, into delta_
     // Slope blocks: which columns are input units' outputs (source: the
-    // input index) and which other units' (source: the unit).
-    std::vector<ColumnRun> input_columns, unit_columns;
+    // input index), and which other units', (column, unit).
+    std::vector<ColumnRun> input_columns;
+    std::vector<std::pair<int, int>> unit_columns;
     int row_block = -1;      // hidden blocks: the slope block whose rows hold its sources, or -1
     bool hidden_row = false;  // slope blocks: some hidden block sums from these rows
   };
