@@ -2,15 +2,18 @@
 // The gradient of JE_Rprop/JE_Quickprop, reorganised for speed. Exact
 // mode changes not a single rounding: every per-unit sum, every slope sum
 // over the patterns and the error sum keep SNNS's order (ELMAN.md §5.4).
-// Fast mode gives that up: hidden TanH/logistic blocks use Eigen's
-// vectorised float approximations and the slope sums are matrix products
+// Fast mode gives that up: the input units' part of the hidden sums is one
+// matrix product before the sweep, and the slope sums are matrix products
 // over chunks of patterns (so not bit-identical to SNNS).
 //
 // Only the hidden units and the contexts need to run pattern by pattern
-// (the recurrence). When no context reads an output unit (Elman nets), the
-// outputs, errors, error signals and slope sums are computed afterwards,
-// pattern-independent parts vectorised across patterns, and on a second
-// thread that follows the sweep chunk by chunk.
+// (the recurrence): the units of a block side by side in vector lanes, a
+// TanH block's tanh at once (exact_tanh.h). When no context reads an output
+// unit (Elman nets), the outputs, errors, error signals and slope sums are
+// computed afterwards, vectorised across patterns or parameters, on a
+// second thread that follows the sweep chunk by chunk. Vector lanes are
+// plain IEEE float/double lanes without FMA, so AVX2 (used where the CPU
+// has it, chosen at run time) changes no rounding.
 #include <Eigen/Dense>
 #include <condition_variable>
 #include <mutex>

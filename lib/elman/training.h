@@ -111,8 +111,8 @@ float quickprop_step(float value, float& g, float& p, float& s, const QuickpropO
 // state between cycles and SNNS's "needs initialisation" flags.
 class Trainer {
  public:
-  // fast: JE_Rprop and JE_Quickprop on Elman nets use float approximations
-  // and reordered sums (batch_gradient.h; not bit-identical to SNNS).
+  // fast: JE_Rprop and JE_Quickprop on Elman nets use reordered sums
+  // (batch_gradient.h; not bit-identical to SNNS).
   explicit Trainer(LearnSpec spec, bool fast = false);
   // Always the plain per-pattern loop of ELMAN.md (what the batched exact
   // engine must agree with bit for bit); for checking.
