@@ -498,7 +498,6 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
 void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns, bool quickprop, float dmax,
                                 int begin, int end) {
   const size_t n = static_cast<size_t>(n_);
-  const int count = end - begin;
   // Outputs from the sources the sweep laid out per pattern; the units of a
   // block side by side, each sum in its links' memory order.
   for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
@@ -619,32 +618,6 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
     }
   }
   float* tile = tiles_.data();
-  if (fast_ && !any_skip) {
-    // Slope sums as one matrix product per block: tile += sources · (-delta)ᵀ,
-    // the bias as the constant source.
-    using Matrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic>;
-    using Strided = Eigen::OuterStride<>;
-    for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
-      const Block& b = slope_blocks_[bi];
-      const Eigen::Index r_count = static_cast<Eigen::Index>(b.units.size());
-      const Eigen::Index j_count = static_cast<Eigen::Index>(b.sources.size()) + 1;
-      chunk_d_.resize(static_cast<size_t>(count) * r_count);
-      for (Eigen::Index r = 0; r < r_count; ++r) {
-        const float* d = b.delta_rows[r] + begin;
-        for (int i = 0; i < count; ++i) chunk_d_[r * count + i] = -d[i];
-      }
-      // Rows of sources per pattern, i.e. a column-major j_count × count matrix.
-      Eigen::Map<const Matrix, 0, Strided> x(slope_x_[bi].data() + static_cast<size_t>(begin) * b.stride, j_count,
-                                             count, Strided(b.stride));
-      Eigen::Map<const Matrix> d(chunk_d_.data(), count, r_count);
-      // tile is [unit][position], i.e. a column-major j_count × r_count matrix.
-      Eigen::Map<Matrix, 0, Strided> t(tile, j_count, r_count, Strided(b.stride));
-      t.noalias() += x * d;
-      tile += r_count * b.stride;
-    }
-    for (int p = begin; p < end; ++p) error_ = error_ + e_[p];
-    return;
-  }
   for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
     const Block& b = slope_blocks_[bi];
     const size_t r_count = b.units.size();

@@ -3,8 +3,7 @@
 // mode changes not a single rounding: every per-unit sum, every slope sum
 // over the patterns and the error sum keep SNNS's order (ELMAN.md §5.4).
 // Fast mode gives that up: the input units' part of the hidden sums is one
-// matrix product before the sweep, and the slope sums are matrix products
-// over chunks of patterns (so not bit-identical to SNNS).
+// matrix product before the sweep (so not bit-identical to SNNS).
 //
 // Only the hidden units and the contexts need to run pattern by pattern
 // (the recurrence): the units of a block side by side in vector lanes, a
@@ -117,7 +116,6 @@ class BatchGradient {
   std::vector<float> tiles_;   // slope sums per block, [block][unit][stride]: links, then the bias
   std::vector<float> sums_, finish_sums_, last_output_act_;
   std::vector<std::vector<float>> slope_x_;  // per slope block: [pattern][position] source outputs
-  std::vector<float> chunk_d_;  // fast mode's matrix operand
   float error_ = 0.0f;
 
   struct Job {
