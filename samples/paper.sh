@@ -75,12 +75,12 @@ done | xargs -P "$jobs" -n 2 sh -c '
 ' sh
 
 log "4. walk-based selection over the checkpoints ($checkpoint_walk s walks) and the final walks ($walk s)"
-for dir in "$out"/runs/*/; do
-  "$tools/ode-runner" "$dir"ckpt_*.net --duration "$checkpoint_walk" --context-init 0.2 \
+for dir in "$out"/runs/*; do
+  "$tools/ode-runner" "$dir"/ckpt_*.net --duration "$checkpoint_walk" --context-init 0.2 \
     --best "$dir/selected.net" --summary "$dir/checkpoints.tsv" 2> "$dir/checkpoints.log" || true
 done
 final_nets=()
-for dir in "$out"/runs/*/; do
+for dir in "$out"/runs/*; do
   final_nets+=("$dir/best.net")
   [ -f "$dir/selected.net" ] && final_nets+=("$dir/selected.net")
 done
@@ -91,7 +91,7 @@ log "5. Table 5"
 awk -f "$here/lib/baselines.awk" "$out/learn.pat" "$out/gen.pat" > "$out/baselines.tsv"
 {
   printf 'kind\tseed\tbest_epoch\tmse_learn\tmse_gen\tbest_walks\tbest_distance_m\tselected\tselected_walks\tselected_distance_m\n'
-  for dir in "$out"/runs/*/; do
+  for dir in "$out"/runs/*; do
     name=$(basename "$dir") kind=${name%-*} seed=${name#*-}
     errors=$(awk -f "$here/lib/run_errors.awk" "$dir/log.tsv")
     walk_of() { awk -F'\t' -v net="$1" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
@@ -121,8 +121,8 @@ film=$(awk -v w="$walk" 'BEGIN { print (w >= 24 ? 12 : 0) }')   # a cycle once t
 
 log "7. robustness ($robust_trials trials of $robust_walk s per column)"
 selected_nets="" noise_nets=""
-for dir in "$out"/runs/paper-*/; do selected_nets+=" $(walker "$dir")"; done
-for dir in "$out"/runs/noise-*/; do noise_nets+=" $(walker "$dir")"; done
+for dir in "$out"/runs/paper-*; do selected_nets+=" $(walker "$dir")"; done
+for dir in "$out"/runs/noise-*; do noise_nets+=" $(walker "$dir")"; done
 "$here/robustness.sh" "$tools" "$out" --nets "$selected_nets" --noise-nets "$noise_nets" \
   --trials "$robust_trials" --duration "$robust_walk" $robust_quick
 
