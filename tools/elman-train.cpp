@@ -64,6 +64,14 @@ void run(const po::variables_map& vm) {
   if (vm.count("init-net") && !vm.count("init-func")) throw cli::UsageError("--init-net needs --init-func");
   if (vm.count("seed") && !vm.count("init-func")) throw cli::UsageError("--seed needs --init-func");
 
+  // The trained net goes to stdout unless -o says otherwise or another
+  // output (log, result files) already uses stdout.
+  int to_stdout = 0;
+  for (const char* o : {"output", "log", "res", "test-res"})
+    if (vm.count(o) && vm[o].as<std::string>() == "-") ++to_stdout;
+  if (to_stdout > 1) throw cli::UsageError("only one of -o, --log, --res, --test-res can be '-' (stdout)");
+  const std::string output = vm.count("output") ? vm["output"].as<std::string>() : (to_stdout ? "" : "-");
+
   // Everything is read and checked before anything is written.
   LearnSpec spec = LearnSpec::from_snns(learn_name, learn_params);
   cli::InputText net_input = cli::read_input(vm["net"].as<std::string>());
@@ -151,7 +159,7 @@ void run(const po::variables_map& vm) {
     cli::write_output(vm["res"].as<std::string>(), train_res);
   }
   if (vm.count("log")) cli::write_output(vm["log"].as<std::string>(), log);
-  if (vm.count("output")) cli::write_output(vm["output"].as<std::string>(), keep == "best" ? best_net : final_net);
+  if (!output.empty()) cli::write_output(output, keep == "best" ? best_net : final_net);
   if (!vm.count("quiet") && cycles > 0)
     std::fprintf(stderr, "cycle %d: SSE %g MSE %g SSEPU %g\n", cycles, last.sse, last.mse, last.ssepu);
 }
@@ -175,7 +183,7 @@ int main(int argc, char** argv) {
       ("init-net", po::value<std::string>(), "write the net right after initialisation")
       ("cycles", po::value<int>()->required(), "number of trainNet() cycles")
       ("fast", "faster, not bit-identical to SNNS (see below)")
-      ("output,o", po::value<std::string>(), "write the trained net here ('-' for stdout)")
+      ("output,o", po::value<std::string>(), "write the trained net here (default '-', stdout, unless another output uses stdout)")
       ("log", po::value<std::string>(), "per-cycle errors as TSV ('-' for stdout)")
       ("save-every", po::value<int>()->default_value(0), "write the net every K cycles")
       ("save-pattern", po::value<std::string>(), "file name for --save-every, e.g. ckpt_%04d.net")
