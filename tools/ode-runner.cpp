@@ -94,18 +94,7 @@ void run(const po::variables_map& vm) {
 
   control::TrialOptions options;
   const std::string context = vm["context-init"].as<std::string>();
-  if (context != "file") {
-    std::size_t used = 0;
-    float value = 0;
-    try {
-      value = std::stof(context, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != context.size() || !std::isfinite(value))
-      throw cli::UsageError("--context-init must be 'file' or a number (near \"" + context + "\")");
-    options.context_init = value;
-  }
+  if (context != "file") options.context_init = static_cast<float>(cli::parse_number(context, "--context-init"));
   options.sensor_noise_deg = vm["sensor-noise"].as<double>();
   if (!(options.sensor_noise_deg >= 0)) throw cli::UsageError("--sensor-noise must not be negative");
   options.threads = vm["threads"].as<int>();

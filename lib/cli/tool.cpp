@@ -1,5 +1,6 @@
 #include "lib/cli/tool.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -43,6 +44,19 @@ std::vector<std::string> number_lists_attached(int argc, char** argv, const po::
 }
 
 }  // namespace
+
+double parse_number(const std::string& text, const std::string& option) {
+  std::size_t used = 0;
+  double value = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(value))
+    throw UsageError(option + ": not a number (near \"" + text + "\")");
+  return value;
+}
 
 int run_tool(const ToolInfo& info, int argc, char** argv, po::options_description options,
              const po::positional_options_description& positional,

@@ -25,6 +25,9 @@ int run_tool(const ToolInfo& info, int argc, char** argv, po::options_descriptio
              const po::positional_options_description& positional,
              const std::function<void(const po::variables_map&)>& body);
 
+// A whole finite number, or cli::UsageError "OPTION: not a number (near "text")".
+double parse_number(const std::string& text, const std::string& option);
+
 // Thrown by tools for a bad combination of options; printed as
 // "NAME: message".
 class UsageError : public std::runtime_error {

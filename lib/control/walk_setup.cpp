@@ -18,19 +18,6 @@ po::typed_value<double>* number(double v) {
   return po::value<double>()->default_value(v, text);
 }
 
-double parse_number(const std::string& item, const std::string& option, const std::string& whole) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(item, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != item.size() || !std::isfinite(v))
-    throw cli::UsageError(option + ": not a number (near \"" + whole + "\")");
-  return v;
-}
-
 std::array<double, robot::kLegs> parse_phases(const std::string& text) {
   std::array<double, robot::kLegs> phases{};
   std::istringstream in(text);
@@ -38,7 +25,7 @@ std::array<double, robot::kLegs> parse_phases(const std::string& text) {
   int n = 0;
   while (std::getline(in, item, ',')) {
     if (n >= robot::kLegs) break;
-    phases[n++] = parse_number(item, "--phases", text);
+    phases[n++] = cli::parse_number(item, "--phases");
   }
   if (n != robot::kLegs || in)
     throw cli::UsageError("--phases wants 4 numbers FL,FR,RL,RR (near \"" + text + "\")");
@@ -64,9 +51,9 @@ double configure_push(const WalkSetup& setup, std::uint64_t seed, robot::RunOpti
 
 void parse_push(const std::string& text, WalkSetup& setup) {
   const std::size_t at = text.find('@');
-  setup.push_impulse = parse_number(text.substr(0, at), "--push", text);
+  setup.push_impulse = cli::parse_number(text.substr(0, at), "--push");
   if (at != std::string::npos) {
-    setup.push_time = parse_number(text.substr(at + 1), "--push", text);
+    setup.push_time = cli::parse_number(text.substr(at + 1), "--push");
     if (*setup.push_time < 0) throw cli::UsageError("--push: the time must not be negative (near \"" + text + "\")");
   }
 }
