@@ -79,10 +79,11 @@ for dir in "$out"/runs/*; do
   "$tools/ode-runner" "$dir"/ckpt_*.net --duration "$checkpoint_walk" --context-init 0.2 \
     --best "$dir/selected.net" --summary "$dir/checkpoints.tsv" 2> "$dir/checkpoints.log" || true
 done
+# The walk-selected checkpoint walks again only where it is not the best epoch's net.
 final_nets=()
 for dir in "$out"/runs/*; do
   final_nets+=("$dir/best.net")
-  [ -f "$dir/selected.net" ] && final_nets+=("$dir/selected.net")
+  [ -f "$dir/selected.net" ] && ! cmp -s "$dir/selected.net" "$dir/best.net" && final_nets+=("$dir/selected.net")
 done
 "$tools/ode-runner" "${final_nets[@]}" --duration "$walk" --context-init 0.2 --summary "$out/final_walks.tsv" \
   2> "$out/final_walks.log"
@@ -99,8 +100,10 @@ awk -f "$here/lib/baselines.awk" "$out/learn.pat" "$out/gen.pat" > "$out/baselin
       END { if (!found) printf "NA\tNA" }' "$out/final_walks.tsv"; }
     selected=NA
     [ -f "$dir/selected.net" ] && selected=$(sed -n 's/^best: .*ckpt_0*\([0-9]*\)\.net.*/\1/p' "$dir/checkpoints.log")
+    selected_net=$dir/selected.net
+    cmp -s "$selected_net" "$dir/best.net" && selected_net=$dir/best.net
     printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$kind" "$seed" "$errors" "$(walk_of "$dir/best.net")" "$selected" \
-      "$(walk_of "$dir/selected.net")"
+      "$(walk_of "$selected_net")"
   done
 } > "$out/table5.tsv"
 "$here/lib/table5.sh" "$out" > "$out/table5.md"
