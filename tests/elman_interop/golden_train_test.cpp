@@ -101,11 +101,13 @@ TEST_P(GoldenTrain, ToolsReproduceSnns) {
         << "trained_" << n;
   EXPECT_EQ(without_timestamps(read_file(out + "/final.net")),
             without_timestamps(read_file(dir + "/trained_" + kv["cycles"] + ".net")));
-  if (kv.count("init_func"))
+  if (kv.count("init_func")) {
     EXPECT_EQ(without_timestamps(read_file(out + "/init.net")), without_timestamps(read_file(dir + "/init.net")));
+  }
   EXPECT_EQ(without_timestamps(read_file(out + "/train.res")), without_timestamps(read_file(dir + "/train.res")));
-  if (has_test)
+  if (has_test) {
     EXPECT_EQ(without_timestamps(read_file(out + "/test.res")), without_timestamps(read_file(dir + "/test.res")));
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, GoldenTrain,

@@ -363,7 +363,9 @@ TEST(NetworkFile, RefusesWithSnnsMessages) {
     FileError e = error_of(c.text);
     EXPECT_EQ(e.message().rfind(c.message, 0), 0u) << c.what << ": " << e.what();
     EXPECT_EQ(std::string(e.what()).rfind("t.net:", 0), 0u) << c.what << ": " << e.what();
-    if (c.line) EXPECT_EQ(e.line(), c.line) << c.what << ": " << e.what();
+    if (c.line) {
+      EXPECT_EQ(e.line(), c.line) << c.what << ": " << e.what();
+    }
   }
 }
 
