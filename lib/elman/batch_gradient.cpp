@@ -347,10 +347,11 @@ void BatchGradient::build(const ElmanNetwork& net) {
         back.outputs.push_back(o);
       }
   }
+  // The register kernels write all of a block's padded lanes (up to 16).
   size_t widest = 16;
   for (const Block& b : hidden_blocks_) widest = std::max(widest, b.units.size());
   sums_.resize(widest);
-  widest = 1;
+  widest = 16;
   for (const Block& b : slope_blocks_) widest = std::max(widest, b.units.size());
   finish_sums_.resize(widest);
 }
