@@ -4,9 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <condition_variable>
 #include <cstring>
-#include <mutex>
 #include <thread>
 
 #include "lib/elman/exact_tanh.h"
@@ -39,6 +37,9 @@ std::vector<Block> blocks_of(const ElmanNetwork& net, const std::vector<int>& or
   }
   for (Block& b : blocks) {
     const size_t r_count = b.units.size(), j_count = b.sources.size();
+    b.column.resize(j_count);
+    for (size_t j = 0; j < j_count; ++j) b.column[j] = static_cast<int>(j);
+    b.bias_column = static_cast<int>(j_count);
     for (int u : b.units) b.has_output = b.has_output || net.kind[u] == Kind::Output;
     b.uniform_tanh = true;
     b.identity_plus_bias = true;
@@ -67,6 +68,7 @@ std::vector<Block> blocks_of(const ElmanNetwork& net, const std::vector<int>& or
 // come out 0. All L lanes are written.
 using Float4 = float __attribute__((vector_size(16)));
 using Float8 = float __attribute__((vector_size(32)));
+using Float16 = float __attribute__((vector_size(64)));
 
 // L/4 vectors of four lanes: plain IEEE float lanes, each s = s + w * x.
 template <int L, typename Block>
@@ -75,7 +77,7 @@ void row_sums(const Block& b, const float* x, float* result) {
   Float4 s[V] = {};
   const float* w = b.padded.data();
   for (size_t j = 0; j < b.sources.size(); ++j) {
-    const float v = x[j];
+    const float v = x[b.column[j]];
     for (int i = 0; i < V; ++i) {
       Float4 wi;
       std::memcpy(&wi, w + 4 * i, sizeof wi);
@@ -152,9 +154,8 @@ inline __attribute__((always_inline)) void slope_tile(float* t, int stride, cons
     V xs[JV];
     for (int v = 0; v < JV; ++v) std::memcpy(&xs[v], row + v * W, sizeof(V));
     for (int r = 0; r < RB; ++r) {
-      const float m = -delta[r][p];
-      V nd;
-      for (int i = 0; i < W; ++i) nd[i] = m;
+      // m - (+0) is m in every lane, -0 included: a plain broadcast.
+      const V nd = -delta[r][p] - V{};
       for (int v = 0; v < JV; ++v) acc[r][v] = acc[r][v] + nd * xs[v];
     }
   }
@@ -168,7 +169,13 @@ inline __attribute__((always_inline)) void slope_rows(float* t, int stride, cons
   constexpr int W = sizeof(V) / sizeof(float);
   int j = 0;
   for (; j + 2 * W <= stride; j += 2 * W) slope_tile<V, RB, 2>(t + j, stride, delta, x + j, begin, end);
-  if (j < stride) slope_tile<V, RB, 1>(t + j, stride, delta, x + j, begin, end);
+  if constexpr (W == 16) {
+    // stride is a multiple of 8 only
+    if (j + W <= stride) slope_tile<V, RB, 1>(t + j, stride, delta, x + j, begin, end), j += W;
+    if (j < stride) slope_tile<Float8, RB, 1>(t + j, stride, delta, x + j, begin, end);
+  } else {
+    if (j < stride) slope_tile<V, RB, 1>(t + j, stride, delta, x + j, begin, end);
+  }
 }
 
 // stride: a multiple of 8.
@@ -228,15 +235,27 @@ __attribute__((target("avx2"))) void weighted_rows_avx2(const float* const* rows
   weighted_rows<Float8>(rows, w, m, out, begin, end);
 }
 
+__attribute__((target("avx512f"))) void weighted_rows_avx512(const float* const* rows, const float* w, int m,
+                                                              float* out, int begin, int end) {
+  weighted_rows<Float16>(rows, w, m, out, begin, end);
+}
+
 void exact_weighted_rows(const float* const* rows, const float* w, int m, float* out, int begin, int end) {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) weighted_rows_avx2(rows, w, m, out, begin, end);
+  static const bool avx512 = __builtin_cpu_supports("avx512f"), avx2 = __builtin_cpu_supports("avx2");
+  if (avx512) weighted_rows_avx512(rows, w, m, out, begin, end);
+  else if (avx2) weighted_rows_avx2(rows, w, m, out, begin, end);
   else weighted_rows_sse(rows, w, m, out, begin, end);
 }
 
+__attribute__((target("avx512f"))) void slope_block_avx512(float* t, int units, int stride, const float* const* delta,
+                                                            const float* x, int begin, int end) {
+  slope_block<Float16>(t, units, stride, delta, x, begin, end);
+}
+
 void exact_slopes(float* t, int units, int stride, const float* const* delta, const float* x, int begin, int end) {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) slope_block_avx2(t, units, stride, delta, x, begin, end);
+  static const bool avx512 = __builtin_cpu_supports("avx512f"), avx2 = __builtin_cpu_supports("avx2");
+  if (avx512) slope_block_avx512(t, units, stride, delta, x, begin, end);
+  else if (avx2) slope_block_avx2(t, units, stride, delta, x, begin, end);
   else slope_block_sse(t, units, stride, delta, x, begin, end);
 }
 
@@ -244,30 +263,22 @@ void exact_slopes(float* t, int units, int stride, const float* const* delta, co
 
 BatchGradient::~BatchGradient() {
   if (!worker_.joinable()) return;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    stop_ = true;
-  }
-  wake_.notify_all();
+  stop_ = true;
+  jobs_.publish(cycle_ + 1);
   worker_.join();
 }
 
 void BatchGradient::work() {
-  std::unique_lock<std::mutex> lock(mutex_);
-  for (;;) {
-    wake_.wait(lock, [&] { return stop_ || job_.net != nullptr; });
+  for (std::uint64_t cycle = 1;; ++cycle) {
+    jobs_.wait_for(cycle);
     if (stop_) return;
     const Job job = job_;
     for (int begin = 0; begin < n_; begin += kChunk) {
       const int end = std::min(n_, begin + kChunk);
-      wake_.wait(lock, [&] { return swept_ >= end; });
-      lock.unlock();
+      swept_.wait_for((cycle << 32) + static_cast<std::uint64_t>(end));
       finish(*job.net, *job.patterns, job.quickprop, job.dmax, begin, end);
-      lock.lock();
     }
-    job_ = Job{};
-    finished_ = true;
-    wake_.notify_all();
+    done_.publish(cycle);
   }
 }
 
@@ -280,7 +291,6 @@ bool BatchGradient::applies(const ElmanNetwork& net) {
 
 void BatchGradient::build(const ElmanNetwork& net) {
   hidden_blocks_ = blocks_of<Block>(net, net.hidden);
-  if (fast_) split_inputs(net);
   trained_ = net.hidden;
   trained_.insert(trained_.end(), net.outputs.begin(), net.outputs.end());
   slope_blocks_ = blocks_of<Block>(net, trained_);
@@ -293,19 +303,6 @@ void BatchGradient::build(const ElmanNetwork& net) {
   for (size_t k = 0; k < net.inputs.size(); ++k) input_index[net.inputs[k]] = static_cast<int>(k);
   // A hidden block whose units and sources are those of a slope block sums
   // from that block's rows (first in both lists: hidden units come first).
-  inputs_in_state_ = false;
-  for (size_t i = 0; i < hidden_blocks_.size(); ++i) {
-    Block& b = hidden_blocks_[i];
-    const bool same = !fast_ && b.lanes && i < slope_blocks_.size() && slope_blocks_[i].units == b.units &&
-                      slope_blocks_[i].sources == b.sources;
-    b.row_block = same ? static_cast<int>(i) : -1;
-    if (same) slope_blocks_[i].hidden_row = true;
-    if (!same)
-      for (int src : b.sources) inputs_in_state_ = inputs_in_state_ || input_index[src] >= 0;
-  }
-  for (int c : net.contexts)
-    for (int l = net.link_begin[c]; l < net.link_begin[c + 1]; ++l)
-      inputs_in_state_ = inputs_in_state_ || input_index[net.link_src[l]] >= 0;
   small_contexts_.clear();
   if (identity_contexts_) {
     bool small = true;
@@ -347,6 +344,22 @@ void BatchGradient::build(const ElmanNetwork& net) {
         back.outputs.push_back(o);
       }
   }
+  use_recurrence_ = !portable_ && recurrence_supported() && build_recurrence(net, input_index);
+  // Fast mode's kernel takes the input part out by itself; elsewhere it is one matrix product.
+  if (fast_ && !use_recurrence_) split_inputs(net);
+  inputs_in_state_ = false;
+  for (size_t i = 0; i < hidden_blocks_.size(); ++i) {
+    Block& b = hidden_blocks_[i];
+    const bool same = !fast_ && b.lanes && i < slope_blocks_.size() && slope_blocks_[i].units == b.units &&
+                      slope_blocks_[i].sources == b.sources;
+    b.row_block = same ? static_cast<int>(i) : -1;
+    if (same) slope_blocks_[i].hidden_row = true;
+    if (!same)
+      for (int src : b.sources) inputs_in_state_ = inputs_in_state_ || input_index[src] >= 0;
+  }
+  for (int c : net.contexts)
+    for (int l = net.link_begin[c]; l < net.link_begin[c + 1]; ++l)
+      inputs_in_state_ = inputs_in_state_ || input_index[net.link_src[l]] >= 0;
   // The register kernels write all of a block's padded lanes (up to 16).
   size_t widest = 16;
   for (const Block& b : hidden_blocks_) widest = std::max(widest, b.units.size());
@@ -354,6 +367,111 @@ void BatchGradient::build(const ElmanNetwork& net) {
   widest = 16;
   for (const Block& b : slope_blocks_) widest = std::max(widest, b.units.size());
   finish_sums_.resize(widest);
+}
+
+// Whether the net has recurrence.h's shape; if so, fills recurrence_ and record_lane_.
+bool BatchGradient::build_recurrence(const ElmanNetwork& net, const std::vector<int>& input_index) {
+  if (hidden_blocks_.size() != 1 || !inputs_identity_) return false;
+  const Block& b = hidden_blocks_[0];
+  const int units = static_cast<int>(b.units.size()), contexts = static_cast<int>(net.contexts.size());
+  if (units > kRecurrenceLanes || !b.uniform_tanh || contexts > kRecurrenceLanes ||
+      small_contexts_.size() != net.contexts.size())
+    return false;
+  record_lane_.assign(net.unit_count, -1);
+  for (int r = 0; r < units; ++r) record_lane_[b.units[r]] = r;
+  for (int m = 0; m < contexts; ++m) record_lane_[net.contexts[m]] = kRecurrenceLanes + m;
+  Recurrence& k = recurrence_;
+  k = Recurrence{};
+  k.fast = fast_;
+  k.hidden = units;
+  for (size_t j = 0; j < b.sources.size(); ++j) {
+    const int src = b.sources[j], lane = record_lane_[src];
+    if (input_index[src] >= 0) {
+      k.source.push_back(input_index[src]);
+    } else if (lane >= kRecurrenceLanes) {
+      k.source.push_back(-1 - (lane - kRecurrenceLanes));
+    } else {
+      return false;
+    }
+    for (int r = 0; r < kRecurrenceLanes; ++r) k.weight.push_back(r < units ? b.w[j * units + r] : 0.0f);
+  }
+  if (fast_) {
+    // Fast mode sums in any order: the contexts' positions first.
+    std::vector<int> source;
+    std::vector<float> weight;
+    for (int pass = 0; pass < 2; ++pass)
+      for (size_t j = 0; j < k.source.size(); ++j)
+        if ((k.source[j] < 0) == (pass == 0)) {
+          source.push_back(k.source[j]);
+          weight.insert(weight.end(), k.weight.begin() + 16 * j, k.weight.begin() + 16 * (j + 1));
+          k.leading_contexts += pass == 0;
+        }
+    k.source = std::move(source);
+    k.weight = std::move(weight);
+  }
+  for (int r = 0; r < units; ++r) k.bias[r] = b.bias[r];
+  for (int m = 0; m < contexts; ++m) {
+    const SmallContext& c = small_contexts_[m];
+    // A context reading another context would see that one's new value: not this kernel's order.
+    for (int i = 0; i < c.links; ++i)
+      if (record_lane_[c.src[i]] < 0 || (record_lane_[c.src[i]] >= kRecurrenceLanes && c.src[i] != c.unit))
+        return false;
+    k.from0[m] = record_lane_[c.src[0]];
+    k.w0[m] = c.w[0];
+    if (c.links == 2) {
+      k.from1[m] = record_lane_[c.src[1]];
+      k.w1[m] = c.w[1];
+      k.two_links |= 1u << m;
+    }
+  }
+  // The other steps read the outputs of inputs, of the block and of contexts only.
+  for (const Block& s : slope_blocks_)
+    for (int src : s.sources)
+      if (input_index[src] < 0 && record_lane_[src] < 0) return false;
+  // Slope rows: the block's lanes, the contexts' lanes, the inputs, then the bias's 1.
+  const int inputs = static_cast<int>(net.inputs.size());
+  for (Block& s : slope_blocks_) {
+    bool hidden = false, context = false, input = false;
+    for (int src : s.sources) {
+      input = input || input_index[src] >= 0;
+      hidden = hidden || (input_index[src] < 0 && record_lane_[src] < kRecurrenceLanes);
+      context = context || record_lane_[src] >= kRecurrenceLanes;
+    }
+    const int h_at = 0, c_at = hidden ? units : 0, i_at = c_at + (context ? contexts : 0);
+    s.copies.clear();
+    if (hidden) s.copies.push_back({false, 0, h_at, units});
+    if (context) s.copies.push_back({false, kRecurrenceLanes, c_at, contexts});
+    if (input) s.copies.push_back({true, 0, i_at, inputs});
+    for (size_t j = 0; j < s.sources.size(); ++j) {
+      const int src = s.sources[j], lane = record_lane_[src];
+      s.column[j] = input_index[src] >= 0 ? i_at + input_index[src]
+                    : lane < kRecurrenceLanes ? h_at + lane
+                                              : c_at + lane - kRecurrenceLanes;
+    }
+    s.bias_column = i_at + (input ? inputs : 0);
+    s.from_rows = hidden && !context && !input;
+    const size_t r_count = s.units.size(), j_count = s.sources.size();
+    s.unit_w.resize(r_count * j_count);
+    for (size_t r = 0; r < r_count; ++r)
+      for (size_t j = 0; j < j_count; ++j) s.unit_w[r * j_count + j] = s.w[j * r_count + r];
+  }
+  return true;
+}
+
+// Lays chunk begin..end of the kernel's records out as the other steps read
+// them: the block's activations in deriv_, every slope row's sources.
+void BatchGradient::unpack_records(const PatternData& patterns, int begin, int end) {
+  const size_t n = static_cast<size_t>(n_);
+  const std::vector<int>& units = hidden_blocks_[0].units;
+  for (int p = begin; p < end; ++p) {
+    const float* rec = records_.data() + static_cast<size_t>(p) * kRecordStride;
+    for (size_t r = 0; r < units.size(); ++r) deriv_[units[r] * n + p] = rec[r];
+  }
+  for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
+    const Block& b = slope_blocks_[bi];
+    copy_record_rows(b.copies, records_.data(), patterns.input.data(), patterns.inputs,
+                     slope_x_[bi].data(), b.stride, begin, end);
+  }
 }
 
 // Fast mode: the input units' part of each hidden sum depends on the
@@ -392,6 +510,11 @@ void BatchGradient::split_inputs(const ElmanNetwork& net) {
 
 void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin,
                           int end) {
+  if (use_recurrence_) {
+    run_recurrence(recurrence_, patterns.input.data(), patterns.inputs, recurrence_context_, records_.data(), begin,
+                   end);
+    return;
+  }
   const size_t n = static_cast<size_t>(n_);
   // The input units' outputs in the slope rows, for the whole chunk.
   for (int p = begin; p < end; ++p) {
@@ -498,6 +621,7 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
 
 void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns, bool quickprop, float dmax,
                                 int begin, int end) {
+  if (use_recurrence_) unpack_records(patterns, begin, end);
   const size_t n = static_cast<size_t>(n_);
   // Outputs from the sources the sweep laid out per pattern; the units of a
   // block side by side, each sum in its links' memory order.
@@ -505,6 +629,30 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
     const Block& b = slope_blocks_[bi];
     if (!b.has_output) continue;
     const size_t r_count = b.units.size(), j_count = b.sources.size();
+    if (!b.source_rows.empty()) {
+      // Across patterns: each unit's sum in its links' order, 16 patterns at a time.
+      for (size_t r = 0; r < r_count; ++r) {
+        const int o = b.units[r];
+        if (net.kind[o] != Kind::Output) continue;
+        float* out = out_t_.data() + o * n;
+        float* deriv = deriv_.data() + o * n;
+        exact_weighted_rows(b.source_rows.data(), b.unit_w.data() + r * j_count, static_cast<int>(j_count), out,
+                            begin, end);
+        const float bias = b.bias[r];
+        if (end == n_)
+          last_output_act_[trained_index_[o] - net.hidden.size()] = activation(net.act_func[o], out[n - 1], bias);
+        if (b.identity_plus_bias) {
+          for (int p = begin; p < end; ++p) out[p] = out[p] + bias, deriv[p] = 1.0f;
+          continue;
+        }
+        for (int p = begin; p < end; ++p) {
+          const float a = activation(net.act_func[o], out[p], bias);
+          out[p] = output(net.out_func[o], a);
+          deriv[p] = derivative(net.act_func[o], a);
+        }
+      }
+      continue;
+    }
     float* s = finish_sums_.data();
     for (int p = begin; p < end; ++p) {
       const float* x = slope_x_[bi].data() + static_cast<size_t>(p) * b.stride;
@@ -519,7 +667,7 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
       } else {
         std::fill(s, s + r_count, 0.0f);
         for (size_t j = 0; j < j_count; ++j)
-          for (size_t r = 0; r < r_count; ++r) s[r] = s[r] + b.w[j * r_count + r] * x[j];
+          for (size_t r = 0; r < r_count; ++r) s[r] = s[r] + b.w[j * r_count + r] * x[b.column[j]];
       }
       if (b.identity_plus_bias) {
         for (size_t r = 0; r < r_count; ++r) {
@@ -636,7 +784,7 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
         if (k >= 0 && skip_[k * n + p]) continue;
         const float nd = -delta_[u * n + p];
         float* t = tile + r * b.stride;
-        for (size_t j = 0; j <= b.sources.size(); ++j) t[j] = t[j] + nd * x[j];  // x[J] = 1: the bias
+        for (int j = 0; j <= b.bias_column; ++j) t[j] = t[j] + nd * x[j];  // x[bias_column] = 1
       }
     }
     tile += r_count * b.stride;
@@ -667,28 +815,35 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
   slope_x_.resize(slope_blocks_.size());
   for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
     Block& b = slope_blocks_[bi];
-    const size_t j_count = b.sources.size();
-    b.stride = static_cast<int>((j_count + 1 + 7) / 8 * 8);
+    b.stride = (b.bias_column + 1 + 7) / 8 * 8;
     // The sweep writes the sources only; the 1 of the bias and the zero
     // padding stay from the first cycle.
     std::vector<float>& x = slope_x_[bi];
-    if (x.size() != n * b.stride || x[j_count] != 1.0f) {
+    if (x.size() != n * b.stride || x[b.bias_column] != 1.0f) {
       x.assign(n * b.stride, 0.0f);
-      for (size_t p = 0; p < n; ++p) x[p * b.stride + j_count] = 1.0f;
+      for (size_t p = 0; p < n; ++p) x[p * b.stride + b.bias_column] = 1.0f;
     }
     b.delta_rows.clear();
     for (int u : b.units) b.delta_rows.push_back(delta_.data() + u * n);
+    b.source_rows.clear();
+    if (use_recurrence_ && b.from_rows)
+      for (int src : b.sources) b.source_rows.push_back(deriv_.data() + src * n);
   }
   last_output_act_.resize(net.outputs.size());
   // The slope sums continue from g (Quickprop seeds them with its decay term).
   tiles_.clear();
   for (const Block& b : slope_blocks_)
     for (int u : b.units) {
-      for (size_t j = 0; j < b.sources.size(); ++j) tiles_.push_back(g[net.unit_count + net.link_begin[u] + j]);
-      tiles_.push_back(g[u]);
-      tiles_.resize(tiles_.size() + b.stride - b.sources.size() - 1, 0.0f);
+      const size_t at = tiles_.size();
+      tiles_.resize(at + b.stride, 0.0f);
+      for (size_t j = 0; j < b.sources.size(); ++j) tiles_[at + b.column[j]] = g[net.unit_count + net.link_begin[u] + j];
+      tiles_[at + b.bias_column] = g[u];
     }
   reset_contexts(net, state);
+  if (use_recurrence_) {
+    records_.resize(n * kRecordStride);
+    for (size_t m = 0; m < net.contexts.size(); ++m) recurrence_context_[m] = state.out[net.contexts[m]];
+  }
   error_ = 0.0f;
   if (n_ < 2 * kChunk) {
     sweep(net, state, patterns, 0, n_);
@@ -697,24 +852,23 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
     // The sweep runs ahead; the second thread takes finished chunks in order,
     // so the error and slope sums still run over the patterns in file order.
     if (!worker_.joinable()) worker_ = std::thread([this] { work(); });
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      job_ = Job{&net, &patterns, quickprop, dmax};
-      swept_ = 0;
-      finished_ = false;
-    }
-    wake_.notify_all();
+    job_ = Job{&net, &patterns, quickprop, dmax};
+    jobs_.publish(++cycle_);
     for (int begin = 0; begin < n_; begin += kChunk) {
       const int end = std::min(n_, begin + kChunk);
       sweep(net, state, patterns, begin, end);
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        swept_ = end;
-      }
-      wake_.notify_all();
+      swept_.publish((cycle_ << 32) + static_cast<std::uint64_t>(end));
     }
-    std::unique_lock<std::mutex> lock(mutex_);
-    wake_.wait(lock, [&] { return finished_; });
+    done_.wait_for(cycle_);
+  }
+  if (use_recurrence_) {
+    // What the per-pattern loop leaves: the last pattern's inputs, block and contexts.
+    const float* in = patterns.input_of(n_ - 1);
+    for (size_t k = 0; k < net.inputs.size(); ++k) state.act[net.inputs[k]] = state.out[net.inputs[k]] = in[k];
+    const float* rec = records_.data() + (n - 1) * kRecordStride;
+    for (int u : hidden_blocks_[0].units) state.act[u] = state.out[u] = rec[record_lane_[u]];
+    for (size_t m = 0; m < net.contexts.size(); ++m)
+      state.act[net.contexts[m]] = state.out[net.contexts[m]] = recurrence_context_[m];
   }
   for (size_t k = 0; k < net.outputs.size(); ++k) {
     const int o = net.outputs[k];
@@ -724,8 +878,8 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
   const float* tile = tiles_.data();
   for (const Block& b : slope_blocks_)
     for (int u : b.units) {
-      for (size_t j = 0; j < b.sources.size(); ++j) g[net.unit_count + net.link_begin[u] + j] = tile[j];
-      g[u] = tile[b.sources.size()];
+      for (size_t j = 0; j < b.sources.size(); ++j) g[net.unit_count + net.link_begin[u] + j] = tile[b.column[j]];
+      g[u] = tile[b.bias_column];
       tile += b.stride;
     }
   return error_;

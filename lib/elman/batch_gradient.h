@@ -14,13 +14,15 @@
 // plain IEEE float/double lanes without FMA, so AVX2 (used where the CPU
 // has it, chosen at run time) changes no rounding.
 #include <Eigen/Dense>
-#include <condition_variable>
-#include <mutex>
+#include <atomic>
+#include <cstdint>
 #include <thread>
 #include <utility>
 #include <vector>
 
 #include "lib/elman/network.h"
+#include "lib/elman/progress.h"
+#include "lib/elman/recurrence.h"
 #include "lib/elman/training.h"
 
 namespace elman {
@@ -33,7 +35,8 @@ struct ColumnRun {
 
 class BatchGradient {
  public:
-  explicit BatchGradient(bool fast) : fast_(fast) {}
+  // portable: never the AVX-512 recurrence (recurrence.h), for testing the other path.
+  explicit BatchGradient(bool fast, bool portable = false) : fast_(fast), portable_(portable) {}
   ~BatchGradient();
   BatchGradient(const BatchGradient&) = delete;
   BatchGradient& operator=(const BatchGradient&) = delete;
@@ -49,6 +52,8 @@ class BatchGradient {
  private:
   void build(const ElmanNetwork& net);
   void split_inputs(const ElmanNetwork& net);
+  bool build_recurrence(const ElmanNetwork& net, const std::vector<int>& input_index);
+  void unpack_records(const PatternData& patterns, int begin, int end);
   void work();  // the second thread: finishes chunks as the sweep publishes them
   void sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin, int end);
   void finish(const ElmanNetwork& net, const PatternData& patterns, bool quickprop, float dmax, int begin, int end);
@@ -77,10 +82,30 @@ class BatchGradient {
     // input index), and which other units', (column, unit).
     std::vector<ColumnRun> input_columns;
     std::vector<std::pair<int, int>> unit_columns;
+    // Slope blocks: source position j sits in column[j] of the rows, the
+    // bias's 1 in bias_column. With the recurrence kernel the rows are the
+    // kernel's lanes and the inputs copied as runs (copies), so not in
+    // source order.
+    std::vector<int> column;
+    int bias_column = 0;
+    std::vector<RowCopy> copies;
+    // Output blocks that sum from the recurrence's units only: their sums run
+    // across patterns, from those units' rows in deriv_ (still activations
+    // then), one source row per position; unit_w: [unit][position].
+    bool from_rows = false;
+    std::vector<const float*> source_rows;
+    std::vector<float> unit_w;
     int row_block = -1;      // hidden blocks: the slope block whose rows hold its sources, or -1
     bool hidden_row = false;  // slope blocks: some hidden block sums from these rows
   };
-  bool fast_;
+  bool fast_, portable_;
+  // The recurrence runs in recurrence.h's kernel when the net has its shape;
+  // the second thread then lays the records out for the other steps.
+  bool use_recurrence_ = false;
+  Recurrence recurrence_;
+  std::vector<float> records_;      // kRecordStride per pattern
+  std::vector<int> record_lane_;    // unit -> lane of the record holding its output, or -1
+  float recurrence_context_[kRecurrenceLanes] = {};
   std::vector<Block> hidden_blocks_;  // in an order that respects dependencies
   std::vector<Block> slope_blocks_;   // hidden and output units, for the slope sums
   std::vector<int> trained_;          // hidden (topological) then outputs
@@ -124,14 +149,15 @@ class BatchGradient {
     bool quickprop = false;
     float dmax = 0.0f;
   };
-  // A persistent second thread (starting one per cycle costs more than it saves).
+  // A persistent second thread (starting one per cycle costs more than it
+  // saves). Cycle number c hands over through the counters: jobs_ reaches c
+  // when job_ is set, swept_ reaches (c << 32) + p when patterns below p are
+  // swept, done_ reaches c when the worker has finished them all.
   std::thread worker_;
-  std::mutex mutex_;
-  std::condition_variable wake_;
   Job job_;
-  int swept_ = 0;
-  bool finished_ = false;
-  bool stop_ = false;
+  std::uint64_t cycle_ = 0;
+  Progress jobs_, swept_, done_;
+  std::atomic<bool> stop_{false};
 };
 
 }  // namespace elman

@@ -1,34 +1,17 @@
 #include "lib/elman/exact_tanh.h"
 
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <immintrin.h>
 
+#include "lib/elman/tanh_table.h"
+
 namespace elman {
 namespace {
 
-constexpr int kLanes = 4;          // one group; fixed so the loops vectorise
-constexpr double kMargin = 1e-13;  // 40 times the approximation's error bound
-constexpr double kGrid = 32.0;     // table steps per unit
-constexpr double kLimit = 20.0;    // tanh rounds to 1.0f long before 20
-constexpr int kTable = static_cast<int>(kLimit * kGrid) + 1;
-constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52
-
-// tanh at the grid points, from libm (within 2 ulp).
-const std::array<double, kTable>& table() {
-  static const std::array<double, kTable> t = [] {
-    std::array<double, kTable> v{};
-    for (int i = 0; i < kTable; ++i) v[i] = std::tanh(i / kGrid);
-    return v;
-  }();
-  return t;
-}
-
-// Taylor coefficients of tanh(u)/u in u². For |u| <= 1/64 the first omitted
-// term is under 1e-20 relative.
-constexpr double kC3 = -1.0 / 3, kC5 = 2.0 / 15, kC7 = -17.0 / 315, kC9 = 62.0 / 2835;
+constexpr int kLanes = 4;  // one group; fixed so the loops vectorise
+using namespace tanh_grid;
 
 // |x| = h + l with h on the grid and |l| <= 1/64:
 //   tanh(h + l) = (T + U) / (1 + T U),  T = tanh(h), U = tanh(l).
