@@ -5,9 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <immintrin.h>
 #include <thread>
 
 #include "lib/elman/exact_tanh.h"
+
+// GCC 12's AVX-512 intrinsics take an undefined vector as the unused merge
+// source, and warn about it once inlined under a target attribute.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
 namespace elman {
 namespace {
@@ -144,13 +149,13 @@ float quickprop_delta_hidden(float deriv, float acc) {
 // not change a single rounding.
 template <typename V, int RB, int JV>
 inline __attribute__((always_inline)) void slope_tile(float* t, int stride, const float* const* delta,
-                                                      const float* x, int begin, int end) {
+                                                      const float* x, int x_stride, int begin, int end) {
   constexpr int W = sizeof(V) / sizeof(float);
   V acc[RB][JV];
   for (int r = 0; r < RB; ++r)
     for (int v = 0; v < JV; ++v) std::memcpy(&acc[r][v], t + r * stride + v * W, sizeof(V));
-  const float* row = x + static_cast<size_t>(begin) * stride;
-  for (int p = begin; p < end; ++p, row += stride) {
+  const float* row = x + static_cast<size_t>(begin) * x_stride;
+  for (int p = begin; p < end; ++p, row += x_stride) {
     V xs[JV];
     for (int v = 0; v < JV; ++v) std::memcpy(&xs[v], row + v * W, sizeof(V));
     for (int r = 0; r < RB; ++r) {
@@ -165,42 +170,42 @@ inline __attribute__((always_inline)) void slope_tile(float* t, int stride, cons
 
 template <typename V, int RB>
 inline __attribute__((always_inline)) void slope_rows(float* t, int stride, const float* const* delta,
-                                                      const float* x, int begin, int end) {
+                                                      const float* x, int x_stride, int begin, int end) {
   constexpr int W = sizeof(V) / sizeof(float);
   int j = 0;
-  for (; j + 2 * W <= stride; j += 2 * W) slope_tile<V, RB, 2>(t + j, stride, delta, x + j, begin, end);
+  for (; j + 2 * W <= stride; j += 2 * W) slope_tile<V, RB, 2>(t + j, stride, delta, x + j, x_stride, begin, end);
   if constexpr (W == 16) {
     // stride is a multiple of 8 only
-    if (j + W <= stride) slope_tile<V, RB, 1>(t + j, stride, delta, x + j, begin, end), j += W;
-    if (j < stride) slope_tile<Float8, RB, 1>(t + j, stride, delta, x + j, begin, end);
+    if (j + W <= stride) slope_tile<V, RB, 1>(t + j, stride, delta, x + j, x_stride, begin, end), j += W;
+    if (j < stride) slope_tile<Float8, RB, 1>(t + j, stride, delta, x + j, x_stride, begin, end);
   } else {
-    if (j < stride) slope_tile<V, RB, 1>(t + j, stride, delta, x + j, begin, end);
+    if (j < stride) slope_tile<V, RB, 1>(t + j, stride, delta, x + j, x_stride, begin, end);
   }
 }
 
 // stride: a multiple of 8.
 template <typename V>
 inline __attribute__((always_inline)) void slope_block(float* t, int units, int stride, const float* const* delta,
-                                                       const float* x, int begin, int end) {
+                                                       const float* x, int x_stride, int begin, int end) {
   int r = 0;
-  for (; r + 4 <= units; r += 4) slope_rows<V, 4>(t + r * stride, stride, delta + r, x, begin, end);
+  for (; r + 4 <= units; r += 4) slope_rows<V, 4>(t + r * stride, stride, delta + r, x, x_stride, begin, end);
   switch (units - r) {
-    case 3: slope_rows<V, 3>(t + r * stride, stride, delta + r, x, begin, end); break;
-    case 2: slope_rows<V, 2>(t + r * stride, stride, delta + r, x, begin, end); break;
-    case 1: slope_rows<V, 1>(t + r * stride, stride, delta + r, x, begin, end); break;
+    case 3: slope_rows<V, 3>(t + r * stride, stride, delta + r, x, x_stride, begin, end); break;
+    case 2: slope_rows<V, 2>(t + r * stride, stride, delta + r, x, x_stride, begin, end); break;
+    case 1: slope_rows<V, 1>(t + r * stride, stride, delta + r, x, x_stride, begin, end); break;
     default: break;
   }
 }
 
-void slope_block_sse(float* t, int units, int stride, const float* const* delta, const float* x, int begin,
+void slope_block_sse(float* t, int units, int stride, const float* const* delta, const float* x, int x_stride, int begin,
                      int end) {
-  slope_block<Float4>(t, units, stride, delta, x, begin, end);
+  slope_block<Float4>(t, units, stride, delta, x, x_stride, begin, end);
 }
 
 // AVX2 only widens the lanes; chosen at run time where the CPU has it.
 __attribute__((target("avx2"))) void slope_block_avx2(float* t, int units, int stride, const float* const* delta,
-                                                      const float* x, int begin, int end) {
-  slope_block<Float8>(t, units, stride, delta, x, begin, end);
+                                                      const float* x, int x_stride, int begin, int end) {
+  slope_block<Float8>(t, units, stride, delta, x, x_stride, begin, end);
 }
 
 // out[p] = (((0 + w[0] rows[0][p]) + w[1] rows[1][p]) + ...) for p in begin..end:
@@ -248,15 +253,66 @@ void exact_weighted_rows(const float* const* rows, const float* w, int m, float*
 }
 
 __attribute__((target("avx512f"))) void slope_block_avx512(float* t, int units, int stride, const float* const* delta,
-                                                            const float* x, int begin, int end) {
-  slope_block<Float16>(t, units, stride, delta, x, begin, end);
+                                                            const float* x, int x_stride, int begin, int end) {
+  slope_block<Float16>(t, units, stride, delta, x, x_stride, begin, end);
 }
 
-void exact_slopes(float* t, int units, int stride, const float* const* delta, const float* x, int begin, int end) {
+void exact_slopes(float* t, int units, int stride, const float* const* delta, const float* x, int x_stride, int begin, int end) {
   static const bool avx512 = __builtin_cpu_supports("avx512f"), avx2 = __builtin_cpu_supports("avx2");
-  if (avx512) slope_block_avx512(t, units, stride, delta, x, begin, end);
-  else if (avx2) slope_block_avx2(t, units, stride, delta, x, begin, end);
-  else slope_block_sse(t, units, stride, delta, x, begin, end);
+  if (avx512) slope_block_avx512(t, units, stride, delta, x, x_stride, begin, end);
+  else if (avx2) slope_block_avx2(t, units, stride, delta, x, x_stride, begin, end);
+  else slope_block_sse(t, units, stride, delta, x, x_stride, begin, end);
+}
+
+// One output's errors over patterns begin..end: d = target - out; where
+// |d| > dmax, e[p] = e[p] + d d; delta = d deriv (Quickprop: d (deriv + 0.1)
+// in double). Returns whether some pattern lies within the tolerance.
+// Branch-free (a skipped pattern's delta is never read).
+bool output_errors_portable(const float* target, size_t t_stride, const float* out, const float* deriv, float* e,
+                            float* delta, unsigned char* skip, bool quickprop, float dmax, int begin, int end) {
+  bool any = false;
+  for (int p = begin; p < end; ++p) {
+    const float d = target[p * t_stride] - out[p];
+    const bool in_tolerance = std::fabs(d) <= dmax;
+    skip[p] = in_tolerance;
+    any = any | in_tolerance;
+    const float sum = e[p] + d * d;
+    e[p] = in_tolerance ? e[p] : sum;
+    delta[p] = quickprop ? static_cast<float>(d * (static_cast<double>(deriv[p]) + 0.1)) : d * deriv[p];
+  }
+  return any;
+}
+
+// The same 16 patterns at a time, the targets gathered (without Quickprop).
+__attribute__((target("avx512f"))) bool output_errors_avx512(const float* target, size_t t_stride, const float* out,
+                                                              const float* deriv, float* e, float* delta,
+                                                              unsigned char* skip, float dmax, int begin, int end) {
+  const __m512i offsets = _mm512_mullo_epi32(_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
+                                             _mm512_set1_epi32(static_cast<int>(t_stride)));
+  const __m512 limit = _mm512_set1_ps(dmax);
+  __mmask16 any = 0;
+  int p = begin;
+  for (; p + 16 <= end; p += 16) {
+    const __m512 t = _mm512_i32gather_ps(offsets, target + static_cast<size_t>(p) * t_stride, 4);
+    const __m512 d = _mm512_sub_ps(t, _mm512_loadu_ps(out + p));
+    const __mmask16 in_tolerance = _mm512_cmp_ps_mask(_mm512_abs_ps(d), limit, _CMP_LE_OQ);
+    any |= in_tolerance;
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(skip + p),
+                     _mm512_cvtepi32_epi8(_mm512_maskz_set1_epi32(in_tolerance, 1)));
+    const __m512 sum = _mm512_loadu_ps(e + p);
+    _mm512_storeu_ps(e + p, _mm512_mask_add_ps(sum, static_cast<__mmask16>(~in_tolerance), sum, _mm512_mul_ps(d, d)));
+    _mm512_storeu_ps(delta + p, _mm512_mul_ps(d, _mm512_loadu_ps(deriv + p)));
+  }
+  const bool rest = output_errors_portable(target, t_stride, out, deriv, e, delta, skip, false, dmax, p, end);
+  return any != 0 || rest;
+}
+
+bool output_errors(const float* target, size_t t_stride, const float* out, const float* deriv, float* e, float* delta,
+                   unsigned char* skip, bool quickprop, float dmax, int begin, int end) {
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  if (avx512 && !quickprop)
+    return output_errors_avx512(target, t_stride, out, deriv, e, delta, skip, dmax, begin, end);
+  return output_errors_portable(target, t_stride, out, deriv, e, delta, skip, quickprop, dmax, begin, end);
 }
 
 }  // namespace
@@ -374,7 +430,8 @@ bool BatchGradient::build_recurrence(const ElmanNetwork& net, const std::vector<
   if (hidden_blocks_.size() != 1 || !inputs_identity_) return false;
   const Block& b = hidden_blocks_[0];
   const int units = static_cast<int>(b.units.size()), contexts = static_cast<int>(net.contexts.size());
-  if (units > kRecurrenceLanes || !b.uniform_tanh || contexts > kRecurrenceLanes ||
+  // Lane 15 of the outputs and of the contexts carries the bias's 1.
+  if (units > kBiasLane || !b.uniform_tanh || contexts > kBiasLane ||
       small_contexts_.size() != net.contexts.size())
     return false;
   record_lane_.assign(net.unit_count, -1);
@@ -428,7 +485,8 @@ bool BatchGradient::build_recurrence(const ElmanNetwork& net, const std::vector<
   for (const Block& s : slope_blocks_)
     for (int src : s.sources)
       if (input_index[src] < 0 && record_lane_[src] < 0) return false;
-  // Slope rows: the block's lanes, the contexts' lanes, the inputs, then the bias's 1.
+  // Slope rows are windows of the records: from the block's lanes (bias
+  // lane 15) or from the contexts' (bias lane 31) to the last lane a source needs.
   const int inputs = static_cast<int>(net.inputs.size());
   for (Block& s : slope_blocks_) {
     bool hidden = false, context = false, input = false;
@@ -437,18 +495,15 @@ bool BatchGradient::build_recurrence(const ElmanNetwork& net, const std::vector<
       hidden = hidden || (input_index[src] < 0 && record_lane_[src] < kRecurrenceLanes);
       context = context || record_lane_[src] >= kRecurrenceLanes;
     }
-    const int h_at = 0, c_at = hidden ? units : 0, i_at = c_at + (context ? contexts : 0);
-    s.copies.clear();
-    if (hidden) s.copies.push_back({false, 0, h_at, units});
-    if (context) s.copies.push_back({false, kRecurrenceLanes, c_at, contexts});
-    if (input) s.copies.push_back({true, 0, i_at, inputs});
+    s.window = hidden ? 0 : kRecurrenceLanes;
+    const int window_end = input ? record_stride(inputs) : hidden && !context ? kRecurrenceLanes : 2 * kRecurrenceLanes;
+    s.stride = window_end - s.window;
     for (size_t j = 0; j < s.sources.size(); ++j) {
-      const int src = s.sources[j], lane = record_lane_[src];
-      s.column[j] = input_index[src] >= 0 ? i_at + input_index[src]
-                    : lane < kRecurrenceLanes ? h_at + lane
-                                              : c_at + lane - kRecurrenceLanes;
+      const int src = s.sources[j];
+      const int lane = input_index[src] >= 0 ? 2 * kRecurrenceLanes + input_index[src] : record_lane_[src];
+      s.column[j] = lane - s.window;
     }
-    s.bias_column = i_at + (input ? inputs : 0);
+    s.bias_column = kBiasLane;
     s.from_rows = hidden && !context && !input;
     const size_t r_count = s.units.size(), j_count = s.sources.size();
     s.unit_w.resize(r_count * j_count);
@@ -460,18 +515,11 @@ bool BatchGradient::build_recurrence(const ElmanNetwork& net, const std::vector<
 
 // Lays chunk begin..end of the kernel's records out as the other steps read
 // them: the block's activations in deriv_, every slope row's sources.
-void BatchGradient::unpack_records(const PatternData& patterns, int begin, int end) {
-  const size_t n = static_cast<size_t>(n_);
-  const std::vector<int>& units = hidden_blocks_[0].units;
-  for (int p = begin; p < end; ++p) {
-    const float* rec = records_.data() + static_cast<size_t>(p) * kRecordStride;
-    for (size_t r = 0; r < units.size(); ++r) deriv_[units[r] * n + p] = rec[r];
-  }
-  for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
-    const Block& b = slope_blocks_[bi];
-    copy_record_rows(b.copies, records_.data(), patterns.input.data(), patterns.inputs,
-                     slope_x_[bi].data(), b.stride, begin, end);
-  }
+// The block's activations, from chunk begin..end of the kernel's records
+// into their deriv_ rows (as the sweep leaves them).
+void BatchGradient::unpack_records(int begin, int end) {
+  transpose_lanes(records_.data(), record_stride_, static_cast<int>(activation_rows_.size()), activation_rows_.data(),
+                  begin, end);
 }
 
 // Fast mode: the input units' part of each hidden sum depends on the
@@ -620,8 +668,8 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
 }
 
 void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns, bool quickprop, float dmax,
-                                int begin, int end) {
-  if (use_recurrence_) unpack_records(patterns, begin, end);
+                           int begin, int end) {
+  if (use_recurrence_) unpack_records(begin, end);
   const size_t n = static_cast<size_t>(n_);
   // Outputs from the sources the sweep laid out per pattern; the units of a
   // block side by side, each sum in its links' memory order.
@@ -655,7 +703,7 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
     }
     float* s = finish_sums_.data();
     for (int p = begin; p < end; ++p) {
-      const float* x = slope_x_[bi].data() + static_cast<size_t>(p) * b.stride;
+      const float* x = slope_rows(bi) + static_cast<size_t>(p) * slope_row_stride(b);
       if (b.lanes == 4) {
         row_sums<4>(b, x, s);
       } else if (b.lanes == 8) {
@@ -702,18 +750,8 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
     const float* deriv = deriv_.data() + o * n;
     float* delta = delta_.data() + o * n;
     unsigned char* skip = skip_.data() + k * n;
-    // Branch-free (a skipped pattern's delta is never read), so it vectorises.
-    bool any = false;
-    for (int p = begin; p < end; ++p) {
-      const float d = target[p * t_stride] - out[p];
-      const bool in_tolerance = std::fabs(d) <= dmax;
-      skip[p] = in_tolerance;
-      any = any | in_tolerance;
-      const float e = e_[p] + d * d;
-      e_[p] = in_tolerance ? e_[p] : e;
-      delta[p] = quickprop ? static_cast<float>(d * (static_cast<double>(deriv[p]) + 0.1)) : d * deriv[p];
-    }
-    any_skip = any_skip || any;
+    any_skip = output_errors(target, t_stride, out, deriv, e_.data(), delta, skip, quickprop, dmax, begin, end) ||
+               any_skip;
   }
   if (!any_skip) {
     for (size_t i = 0; i < net.hidden.size(); ++i) {
@@ -771,13 +809,14 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
     const Block& b = slope_blocks_[bi];
     const size_t r_count = b.units.size();
     if (!any_skip) {
-      exact_slopes(tile, static_cast<int>(r_count), b.stride, b.delta_rows.data(), slope_x_[bi].data(), begin, end);
+      exact_slopes(tile, static_cast<int>(r_count), b.stride, b.delta_rows.data(), slope_rows(bi),
+                   slope_row_stride(b), begin, end);
       tile += r_count * b.stride;
       continue;
     }
     // Pattern after pattern, leaving out the outputs inside the tolerance.
     for (int p = begin; p < end; ++p) {
-      const float* x = slope_x_[bi].data() + static_cast<size_t>(p) * b.stride;
+      const float* x = slope_rows(bi) + static_cast<size_t>(p) * slope_row_stride(b);
       for (size_t r = 0; r < r_count; ++r) {
         const int u = b.units[r];
         const int k = net.kind[u] == Kind::Output ? trained_index_[u] - static_cast<int>(net.hidden.size()) : -1;
@@ -815,6 +854,14 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
   slope_x_.resize(slope_blocks_.size());
   for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
     Block& b = slope_blocks_[bi];
+    if (use_recurrence_) {
+      b.delta_rows.clear();
+      for (int u : b.units) b.delta_rows.push_back(delta_.data() + u * n);
+      b.source_rows.clear();
+      if (b.from_rows)
+        for (int src : b.sources) b.source_rows.push_back(deriv_.data() + src * n);
+      continue;
+    }
     b.stride = (b.bias_column + 1 + 7) / 8 * 8;
     // The sweep writes the sources only; the 1 of the bias and the zero
     // padding stay from the first cycle.
@@ -826,8 +873,6 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
     b.delta_rows.clear();
     for (int u : b.units) b.delta_rows.push_back(delta_.data() + u * n);
     b.source_rows.clear();
-    if (use_recurrence_ && b.from_rows)
-      for (int src : b.sources) b.source_rows.push_back(deriv_.data() + src * n);
   }
   last_output_act_.resize(net.outputs.size());
   // The slope sums continue from g (Quickprop seeds them with its decay term).
@@ -841,7 +886,10 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
     }
   reset_contexts(net, state);
   if (use_recurrence_) {
-    records_.resize(n * kRecordStride);
+    record_stride_ = record_stride(patterns.inputs);
+    records_.resize(n * record_stride_);
+    activation_rows_.clear();
+    for (int u : hidden_blocks_[0].units) activation_rows_.push_back(deriv_.data() + u * n);
     for (size_t m = 0; m < net.contexts.size(); ++m) recurrence_context_[m] = state.out[net.contexts[m]];
   }
   error_ = 0.0f;
@@ -865,7 +913,7 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
     // What the per-pattern loop leaves: the last pattern's inputs, block and contexts.
     const float* in = patterns.input_of(n_ - 1);
     for (size_t k = 0; k < net.inputs.size(); ++k) state.act[net.inputs[k]] = state.out[net.inputs[k]] = in[k];
-    const float* rec = records_.data() + (n - 1) * kRecordStride;
+    const float* rec = records_.data() + (n - 1) * record_stride_;
     for (int u : hidden_blocks_[0].units) state.act[u] = state.out[u] = rec[record_lane_[u]];
     for (size_t m = 0; m < net.contexts.size(); ++m)
       state.act[net.contexts[m]] = state.out[net.contexts[m]] = recurrence_context_[m];

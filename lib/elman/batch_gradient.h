@@ -53,7 +53,7 @@ class BatchGradient {
   void build(const ElmanNetwork& net);
   void split_inputs(const ElmanNetwork& net);
   bool build_recurrence(const ElmanNetwork& net, const std::vector<int>& input_index);
-  void unpack_records(const PatternData& patterns, int begin, int end);
+  void unpack_records(int begin, int end);
   void work();  // the second thread: finishes chunks as the sweep publishes them
   void sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin, int end);
   void finish(const ElmanNetwork& net, const PatternData& patterns, bool quickprop, float dmax, int begin, int end);
@@ -84,11 +84,10 @@ class BatchGradient {
     std::vector<std::pair<int, int>> unit_columns;
     // Slope blocks: source position j sits in column[j] of the rows, the
     // bias's 1 in bias_column. With the recurrence kernel the rows are the
-    // kernel's lanes and the inputs copied as runs (copies), so not in
-    // source order.
+    // records from lane `window` on, so not in source order.
     std::vector<int> column;
     int bias_column = 0;
-    std::vector<RowCopy> copies;
+    int window = 0;
     // Output blocks that sum from the recurrence's units only: their sums run
     // across patterns, from those units' rows in deriv_ (still activations
     // then), one source row per position; unit_w: [unit][position].
@@ -98,12 +97,20 @@ class BatchGradient {
     int row_block = -1;      // hidden blocks: the slope block whose rows hold its sources, or -1
     bool hidden_row = false;  // slope blocks: some hidden block sums from these rows
   };
+  // Slope block bi's rows: the records' window, or the block's own rows.
+  const float* slope_rows(size_t bi) const {
+    return use_recurrence_ ? records_.data() + slope_blocks_[bi].window : slope_x_[bi].data();
+  }
+  int slope_row_stride(const Block& b) const { return use_recurrence_ ? record_stride_ : b.stride; }
+
   bool fast_, portable_;
   // The recurrence runs in recurrence.h's kernel when the net has its shape;
   // the second thread then lays the records out for the other steps.
   bool use_recurrence_ = false;
   Recurrence recurrence_;
-  std::vector<float> records_;      // kRecordStride per pattern
+  std::vector<float> records_;      // record_stride_ per pattern
+  int record_stride_ = 0;
+  std::vector<float*> activation_rows_;  // the block's deriv_ rows
   std::vector<int> record_lane_;    // unit -> lane of the record holding its output, or -1
   float recurrence_context_[kRecurrenceLanes] = {};
   std::vector<Block> hidden_blocks_;  // in an order that respects dependencies

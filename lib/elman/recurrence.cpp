@@ -77,7 +77,9 @@ AVX512 __m512 broadcast_lane(__m512 v, int lane) { return _mm512_permutexvar_ps(
 
 __attribute__((target("avx512f,avx512dq"))) void run(const Recurrence& r, const float* inputs, int input_count,
                                                       float* context, float* record, int begin, int end) {
-  const __m512 zero = _mm512_setzero_ps();
+  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
+  const __mmask16 bias_lane = static_cast<__mmask16>(1u << kBiasLane);
+  const int stride = record_stride(input_count);
   const __m512 bias = _mm512_loadu_ps(r.bias);
   const __m512 w0 = _mm512_loadu_ps(r.w0), w1 = _mm512_loadu_ps(r.w1);
   const __m512i from0 = _mm512_loadu_si512(r.from0), from1 = _mm512_loadu_si512(r.from1);
@@ -135,9 +137,13 @@ __attribute__((target("avx512f,avx512dq"))) void run(const Recurrence& r, const 
     } else {
       h = tanh16_fast(a);
     }
-    float* rec = record + static_cast<size_t>(p) * kRecordStride;
-    _mm512_storeu_ps(rec, h);
-    _mm512_storeu_ps(rec + kRecurrenceLanes, c);
+    float* rec = record + static_cast<size_t>(p) * stride;
+    _mm512_storeu_ps(rec, _mm512_mask_mov_ps(h, bias_lane, one));
+    _mm512_storeu_ps(rec + kRecurrenceLanes, _mm512_mask_mov_ps(c, bias_lane, one));
+    for (int i = 0; i < input_count; i += 16) {
+      const __mmask16 m = static_cast<__mmask16>(input_count - i >= 16 ? 0xffff : (1u << (input_count - i)) - 1);
+      _mm512_mask_storeu_ps(rec + 2 * kRecurrenceLanes + i, m, _mm512_maskz_loadu_ps(m, in + i));
+    }
     const __m512 x0 = _mm512_permutex2var_ps(h, from0, c), x1 = _mm512_permutex2var_ps(h, from1, c);
     const __m512 first = _mm512_add_ps(zero, _mm512_mul_ps(w0, x0));
     c = _mm512_mask_add_ps(first, two, first, _mm512_mul_ps(w1, x1));
@@ -145,28 +151,22 @@ __attribute__((target("avx512f,avx512dq"))) void run(const Recurrence& r, const 
   _mm512_storeu_ps(context, c);
 }
 
-__attribute__((target("avx512f"))) void copy_rows(const std::vector<RowCopy>& copies, const float* records,
-                                                   const float* inputs, int input_count, float* rows, int stride,
+__attribute__((target("avx512f"))) void transpose(const float* records, int stride, int lanes, float* const* rows,
                                                    int begin, int end) {
-  for (int p = begin; p < end; ++p) {
-    const float* rec = records + static_cast<size_t>(p) * kRecordStride;
-    const float* in = inputs + static_cast<size_t>(p) * input_count;
-    float* row = rows + static_cast<size_t>(p) * stride;
-    for (const RowCopy& c : copies) {
-      const float* from = (c.input ? in : rec) + c.from;
-      for (int i = 0; i < c.length; i += 16) {
-        const __mmask16 m = static_cast<__mmask16>(c.length - i >= 16 ? 0xffff : (1u << (c.length - i)) - 1);
-        _mm512_mask_storeu_ps(row + c.column + i, m, _mm512_maskz_loadu_ps(m, from + i));
-      }
-    }
+  const __m512i offsets = _mm512_mullo_epi32(_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
+                                             _mm512_set1_epi32(stride));
+  for (int i = 0; i < lanes; ++i) {
+    int p = begin;
+    for (; p + 16 <= end; p += 16)
+      _mm512_storeu_ps(rows[i] + p, _mm512_i32gather_ps(offsets, records + static_cast<size_t>(p) * stride + i, 4));
+    for (; p < end; ++p) rows[i][p] = records[static_cast<size_t>(p) * stride + i];
   }
 }
 
 }  // namespace
 
-void copy_record_rows(const std::vector<RowCopy>& copies, const float* records, const float* inputs,
-                      int input_count, float* rows, int stride, int begin, int end) {
-  copy_rows(copies, records, inputs, input_count, rows, stride, begin, end);
+void transpose_lanes(const float* records, int stride, int lanes, float* const* rows, int begin, int end) {
+  transpose(records, stride, lanes, rows, begin, end);
 }
 
 bool recurrence_supported() {

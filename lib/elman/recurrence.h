@@ -3,9 +3,9 @@
 // AVX-512 registers: the one pass of a cycle that cannot run across
 // patterns, so the pass everything else waits for (batch_gradient.h).
 //
-// Shape: one block of at most 16 hidden units sharing one source list, all
+// Shape: one block of at most 15 hidden units sharing one source list, all
 // Act_TanH with Out_Identity, summing from input units and contexts; at
-// most 16 contexts, Act_Identity/Out_Identity, each with one or two links
+// most 15 contexts, Act_Identity/Out_Identity, each with one or two links
 // from the block's units or from itself.
 //
 // Exact: every lane does SNNS's float operations in SNNS's order (plain
@@ -19,8 +19,12 @@
 namespace elman {
 
 constexpr int kRecurrenceLanes = 16;
-// Per pattern: the block's outputs, then the contexts its sums read.
-constexpr int kRecordStride = 2 * kRecurrenceLanes;
+// What the kernel records per pattern, for the steps that follow: lanes
+// 0..15 the block's outputs, 16..31 the contexts its sums read, then the
+// pattern's inputs. Lanes 15 and 31 hold 1, so a row of the record can
+// serve as a slope row with its bias column.
+constexpr int kBiasLane = kRecurrenceLanes - 1;
+inline int record_stride(int inputs) { return 2 * kRecurrenceLanes + (inputs + 15) / 16 * 16; }
 
 struct Recurrence {
   bool fast = false;
@@ -42,25 +46,17 @@ struct Recurrence {
   unsigned two_links = 0;
 };
 
-// Columns column .. column+length-1 of a row take `length` floats from a
-// pattern's record, starting at lane `from`, or (input) from its inputs.
-struct RowCopy {
-  bool input;
-  int from, column, length;
-};
-
 // Whether this CPU can run it (AVX-512F and DQ).
 bool recurrence_supported();
 
 // Patterns begin..end. inputs: pattern-major rows of input_count floats.
 // context: the 16 context lanes, carried from call to call. record:
-// kRecordStride floats per pattern.
+// record_stride(input_count) floats per pattern.
 void run_recurrence(const Recurrence& r, const float* inputs, int input_count, float* context, float* record,
                     int begin, int end);
 
-// Rows of `stride` floats for patterns begin..end, laid out by `copies`
-// from the records and the pattern-major inputs (the other columns untouched).
-void copy_record_rows(const std::vector<RowCopy>& copies, const float* records, const float* inputs,
-                      int input_count, float* rows, int stride, int begin, int end);
+// rows[i][p] = records[p][lane i] for i < lanes and p in begin..end: the
+// record's lanes as rows across patterns.
+void transpose_lanes(const float* records, int stride, int lanes, float* const* rows, int begin, int end);
 
 }  // namespace elman
