@@ -17,7 +17,7 @@
 namespace elman {
 namespace {
 
-constexpr int kChunk = 256;  // patterns the second thread takes at a time
+constexpr int kChunk = 64;  // patterns the second thread takes at a time
 
 bool same_sources(const ElmanNetwork& net, int a, int b) {
   const int na = net.link_begin[a + 1] - net.link_begin[a];
@@ -25,6 +25,18 @@ bool same_sources(const ElmanNetwork& net, int a, int b) {
   for (int j = 0; j < na; ++j)
     if (net.link_src[net.link_begin[a] + j] != net.link_src[net.link_begin[b] + j]) return false;
   return true;
+}
+
+// The register kernels' copy of a block's weights: L lanes per position.
+template <typename Block>
+void pad_links(Block& b) {
+  const size_t r_count = b.units.size(), j_count = b.w_link.size() / std::max<size_t>(r_count, 1);
+  b.lanes = r_count <= 16 ? static_cast<int>((r_count + 3) / 4 * 4) : 0;
+  b.padded_link.clear();
+  if (!b.lanes) return;
+  b.padded_link.assign(static_cast<size_t>(b.lanes) * j_count, -1);
+  for (size_t r = 0; r < r_count; ++r)
+    for (size_t j = 0; j < j_count; ++j) b.padded_link[j * b.lanes + r] = b.w_link[j * r_count + r];
 }
 
 // Consecutive units of `order` with identical source lists form one block.
@@ -51,19 +63,12 @@ std::vector<Block> blocks_of(const ElmanNetwork& net, const std::vector<int>& or
     for (int u : b.units)
       b.identity_plus_bias = b.identity_plus_bias && net.kind[u] == Kind::Output &&
                              net.act_func[u] == ActFunc::IdentityPlusBias && net.out_func[u] == OutFunc::Identity;
-    for (int u : b.units) {
-      b.bias.push_back(net.bias[u]);
+    for (int u : b.units)
       b.uniform_tanh = b.uniform_tanh && net.act_func[u] == ActFunc::TanH && net.out_func[u] == OutFunc::Identity;
-    }
-    b.w.resize(r_count * j_count);
+    b.w_link.resize(r_count * j_count);
     for (size_t r = 0; r < r_count; ++r)
-      for (size_t j = 0; j < j_count; ++j) b.w[j * r_count + r] = net.weight[net.link_begin[b.units[r]] + j];
-    b.lanes = r_count <= 16 ? static_cast<int>((r_count + 3) / 4 * 4) : 0;
-    if (b.lanes) {
-      b.padded.assign(static_cast<size_t>(b.lanes) * j_count, 0.0f);
-      for (size_t r = 0; r < r_count; ++r)
-        for (size_t j = 0; j < j_count; ++j) b.padded[j * b.lanes + r] = b.w[j * r_count + r];
-    }
+      for (size_t j = 0; j < j_count; ++j) b.w_link[j * r_count + r] = net.link_begin[b.units[r]] + static_cast<int>(j);
+    pad_links(b);
   }
   return blocks;
 }
@@ -257,6 +262,18 @@ __attribute__((target("avx512f"))) void slope_block_avx512(float* t, int units, 
   slope_block<Float16>(t, units, stride, delta, x, x_stride, begin, end);
 }
 
+// Fast mode: the same kernels with fused multiply-adds (one rounding per
+// term instead of two, half the operations).
+__attribute__((target("avx512f,fma"), optimize("fp-contract=fast"))) void fused_slopes(
+    float* t, int units, int stride, const float* const* delta, const float* x, int x_stride, int begin, int end) {
+  slope_block<Float16>(t, units, stride, delta, x, x_stride, begin, end);
+}
+
+__attribute__((target("avx512f,fma"), optimize("fp-contract=fast"))) void fused_weighted_rows(
+    const float* const* rows, const float* w, int m, float* out, int begin, int end) {
+  weighted_rows<Float16>(rows, w, m, out, begin, end);
+}
+
 void exact_slopes(float* t, int units, int stride, const float* const* delta, const float* x, int x_stride, int begin, int end) {
   static const bool avx512 = __builtin_cpu_supports("avx512f"), avx2 = __builtin_cpu_supports("avx2");
   if (avx512) slope_block_avx512(t, units, stride, delta, x, x_stride, begin, end);
@@ -369,8 +386,8 @@ void BatchGradient::build(const ElmanNetwork& net) {
     if (small)
       for (int c : net.contexts) {
         const int l = net.link_begin[c];
-        SmallContext sc{c, net.link_begin[c + 1] - l, {net.link_src[l], net.link_src[l]}, {net.weight[l], 0.0f}};
-        if (sc.links == 2) sc.src[1] = net.link_src[l + 1], sc.w[1] = net.weight[l + 1];
+        SmallContext sc{c, net.link_begin[c + 1] - l, {net.link_src[l], net.link_src[l]}, {l, -1}, {0.0f, 0.0f}};
+        if (sc.links == 2) sc.src[1] = net.link_src[l + 1], sc.link[1] = l + 1;
         small_contexts_.push_back(sc);
       }
   }
@@ -396,11 +413,12 @@ void BatchGradient::build(const ElmanNetwork& net) {
     for (int l = net.link_begin[o]; l < net.link_begin[o + 1]; ++l)
       if (hidden_index[net.link_src[l]] >= 0) {
         Back& back = back_[hidden_index[net.link_src[l]]];
-        back.w.push_back(net.weight[l]);
+        back.links.push_back(l);
         back.outputs.push_back(o);
       }
   }
   use_recurrence_ = !portable_ && recurrence_supported() && build_recurrence(net, input_index);
+  fused_ = fast_ && use_recurrence_;
   // Fast mode's kernel takes the input part out by itself; elsewhere it is one matrix product.
   if (fast_ && !use_recurrence_) split_inputs(net);
   inputs_in_state_ = false;
@@ -439,6 +457,7 @@ bool BatchGradient::build_recurrence(const ElmanNetwork& net, const std::vector<
   for (int m = 0; m < contexts; ++m) record_lane_[net.contexts[m]] = kRecurrenceLanes + m;
   Recurrence& k = recurrence_;
   k = Recurrence{};
+  std::vector<int> weight_link;  // k.weight's links, -1 for zero
   k.fast = fast_;
   k.hidden = units;
   for (size_t j = 0; j < b.sources.size(); ++j) {
@@ -450,23 +469,21 @@ bool BatchGradient::build_recurrence(const ElmanNetwork& net, const std::vector<
     } else {
       return false;
     }
-    for (int r = 0; r < kRecurrenceLanes; ++r) k.weight.push_back(r < units ? b.w[j * units + r] : 0.0f);
+    for (int r = 0; r < kRecurrenceLanes; ++r) weight_link.push_back(r < units ? b.w_link[j * units + r] : -1);
   }
   if (fast_) {
     // Fast mode sums in any order: the contexts' positions first.
-    std::vector<int> source;
-    std::vector<float> weight;
+    std::vector<int> source, link;
     for (int pass = 0; pass < 2; ++pass)
       for (size_t j = 0; j < k.source.size(); ++j)
         if ((k.source[j] < 0) == (pass == 0)) {
           source.push_back(k.source[j]);
-          weight.insert(weight.end(), k.weight.begin() + 16 * j, k.weight.begin() + 16 * (j + 1));
+          link.insert(link.end(), weight_link.begin() + 16 * j, weight_link.begin() + 16 * (j + 1));
           k.leading_contexts += pass == 0;
         }
     k.source = std::move(source);
-    k.weight = std::move(weight);
+    weight_link = std::move(link);
   }
-  for (int r = 0; r < units; ++r) k.bias[r] = b.bias[r];
   for (int m = 0; m < contexts; ++m) {
     const SmallContext& c = small_contexts_[m];
     // A context reading another context would see that one's new value: not this kernel's order.
@@ -474,10 +491,8 @@ bool BatchGradient::build_recurrence(const ElmanNetwork& net, const std::vector<
       if (record_lane_[c.src[i]] < 0 || (record_lane_[c.src[i]] >= kRecurrenceLanes && c.src[i] != c.unit))
         return false;
     k.from0[m] = record_lane_[c.src[0]];
-    k.w0[m] = c.w[0];
     if (c.links == 2) {
       k.from1[m] = record_lane_[c.src[1]];
-      k.w1[m] = c.w[1];
       k.two_links |= 1u << m;
     }
   }
@@ -505,11 +520,8 @@ bool BatchGradient::build_recurrence(const ElmanNetwork& net, const std::vector<
     }
     s.bias_column = kBiasLane;
     s.from_rows = hidden && !context && !input;
-    const size_t r_count = s.units.size(), j_count = s.sources.size();
-    s.unit_w.resize(r_count * j_count);
-    for (size_t r = 0; r < r_count; ++r)
-      for (size_t j = 0; j < j_count; ++j) s.unit_w[r * j_count + j] = s.w[j * r_count + r];
   }
+  recurrence_weight_link_ = std::move(weight_link);
   return true;
 }
 
@@ -532,28 +544,71 @@ void BatchGradient::split_inputs(const ElmanNetwork& net) {
     const size_t r_count = b.units.size();
     Block rest;
     rest.units = b.units;
-    rest.bias = b.bias;
     rest.uniform_tanh = b.uniform_tanh;
-    std::vector<float> w_static;
     for (size_t j = 0; j < b.sources.size(); ++j) {
       const bool is_input = input_index[b.sources[j]] >= 0;
-      if (is_input) b.static_inputs.push_back(input_index[b.sources[j]]);
+      if (is_input) rest.static_inputs.push_back(input_index[b.sources[j]]);
       else rest.sources.push_back(b.sources[j]);
-      std::vector<float>& to = is_input ? w_static : rest.w;
-      to.insert(to.end(), b.w.begin() + static_cast<long>(j * r_count), b.w.begin() + static_cast<long>((j + 1) * r_count));
+      std::vector<int>& to = is_input ? rest.w_static_link : rest.w_link;
+      to.insert(to.end(), b.w_link.begin() + static_cast<long>(j * r_count),
+                b.w_link.begin() + static_cast<long>((j + 1) * r_count));
     }
-    rest.static_inputs = b.static_inputs;
-    // [position][unit] is a column-major units × positions matrix.
-    rest.w_static = Eigen::Map<const Eigen::MatrixXf>(w_static.data(), static_cast<Eigen::Index>(r_count),
-                                                      static_cast<Eigen::Index>(rest.static_inputs.size()));
-    rest.lanes = r_count <= 16 ? static_cast<int>((r_count + 3) / 4 * 4) : 0;
-    if (rest.lanes) {
-      rest.padded.assign(static_cast<size_t>(rest.lanes) * rest.sources.size(), 0.0f);
-      for (size_t j = 0; j < rest.sources.size(); ++j)
-        for (size_t r = 0; r < r_count; ++r) rest.padded[j * rest.lanes + r] = rest.w[j * r_count + r];
-    }
+    pad_links(rest);
     b = std::move(rest);
   }
+}
+
+// Every weight and bias the engine keeps a copy of, from the net.
+void BatchGradient::load_weights(const ElmanNetwork& net) {
+  const auto fill = [&](std::vector<float>& to, const std::vector<int>& links) {
+    to.resize(links.size());
+    for (size_t i = 0; i < links.size(); ++i) to[i] = links[i] >= 0 ? net.weight[links[i]] : 0.0f;
+  };
+  const auto load = [&](Block& b) {
+    fill(b.w, b.w_link);
+    fill(b.padded, b.padded_link);
+    b.bias.resize(b.units.size());
+    for (size_t r = 0; r < b.units.size(); ++r) b.bias[r] = net.bias[b.units[r]];
+  };
+  for (Block& b : hidden_blocks_) {
+    load(b);
+    if (!b.static_inputs.empty()) {
+      std::vector<float> w_static;
+      fill(w_static, b.w_static_link);
+      // [position][unit] is a column-major units × positions matrix.
+      b.w_static = Eigen::Map<const Eigen::MatrixXf>(w_static.data(), static_cast<Eigen::Index>(b.units.size()),
+                                                     static_cast<Eigen::Index>(b.static_inputs.size()));
+    }
+  }
+  for (Block& b : slope_blocks_) {
+    load(b);
+    const size_t r_count = b.units.size(), j_count = b.sources.size();
+    b.unit_w.resize(r_count * j_count);
+    for (size_t r = 0; r < r_count; ++r)
+      for (size_t j = 0; j < j_count; ++j) b.unit_w[r * j_count + j] = b.w[j * r_count + r];
+  }
+  for (SmallContext& c : small_contexts_)
+    for (int i = 0; i < 2; ++i) c.w[i] = c.link[i] >= 0 ? net.weight[c.link[i]] : 0.0f;
+  for (Back& back : back_) fill(back.w, back.links);
+  if (use_recurrence_) {
+    Recurrence& k = recurrence_;
+    fill(k.weight, recurrence_weight_link_);
+    const Block& b = hidden_blocks_[0];
+    for (size_t r = 0; r < b.units.size(); ++r) k.bias[r] = b.bias[r];
+    for (size_t m = 0; m < small_contexts_.size(); ++m) {
+      k.w0[m] = small_contexts_[m].w[0];
+      k.w1[m] = small_contexts_[m].links == 2 ? small_contexts_[m].w[1] : 0.0f;
+    }
+  }
+}
+
+// The structure build() was made for: units, kinds, functions and links.
+bool BatchGradient::same_structure(const ElmanNetwork& net) const {
+  return built_ && net.unit_count == built_for_.unit_count && net.kind == built_for_.kind &&
+         net.act_func == built_for_.act_func && net.out_func == built_for_.out_func &&
+         net.link_begin == built_for_.link_begin && net.link_src == built_for_.link_src &&
+         net.inputs == built_for_.inputs && net.hidden == built_for_.hidden && net.outputs == built_for_.outputs &&
+         net.contexts == built_for_.contexts;
 }
 
 void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin,
@@ -684,8 +739,8 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
         if (net.kind[o] != Kind::Output) continue;
         float* out = out_t_.data() + o * n;
         float* deriv = deriv_.data() + o * n;
-        exact_weighted_rows(b.source_rows.data(), b.unit_w.data() + r * j_count, static_cast<int>(j_count), out,
-                            begin, end);
+        (fused_ ? fused_weighted_rows : exact_weighted_rows)(b.source_rows.data(), b.unit_w.data() + r * j_count,
+                                                             static_cast<int>(j_count), out, begin, end);
         const float bias = b.bias[r];
         if (end == n_)
           last_output_act_[trained_index_[o] - net.hidden.size()] = activation(net.act_func[o], out[n - 1], bias);
@@ -756,8 +811,9 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
   if (!any_skip) {
     for (size_t i = 0; i < net.hidden.size(); ++i) {
       const Back& back = back_[i];
-      exact_weighted_rows(back.rows.data(), back.w.data(), static_cast<int>(back.w.size()),
-                          acc_.data() + net.hidden[i] * n, begin, end);
+      (fused_ ? fused_weighted_rows : exact_weighted_rows)(back.rows.data(), back.w.data(),
+                                                           static_cast<int>(back.w.size()),
+                                                           acc_.data() + net.hidden[i] * n, begin, end);
     }
   } else {
     for (int h : net.hidden) std::fill(acc_.begin() + h * n + begin, acc_.begin() + h * n + end, 0.0f);
@@ -809,8 +865,8 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
     const Block& b = slope_blocks_[bi];
     const size_t r_count = b.units.size();
     if (!any_skip) {
-      exact_slopes(tile, static_cast<int>(r_count), b.stride, b.delta_rows.data(), slope_rows(bi),
-                   slope_row_stride(b), begin, end);
+      (fused_ ? fused_slopes : exact_slopes)(tile, static_cast<int>(r_count), b.stride, b.delta_rows.data(),
+                                             slope_rows(bi), slope_row_stride(b), begin, end);
       tile += r_count * b.stride;
       continue;
     }
@@ -833,7 +889,12 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
 
 float BatchGradient::run(const ElmanNetwork& net, NetState& state, const PatternData& patterns, bool quickprop,
                               float dmax, std::vector<float>& g) {
-  build(net);
+  if (!same_structure(net)) {
+    build(net);
+    built_for_ = net;
+    built_ = true;
+  }
+  load_weights(net);
   n_ = patterns.count;
   if (fast_) {
     Eigen::Map<const Eigen::MatrixXf> x(patterns.input.data(), patterns.inputs, patterns.count);

@@ -52,6 +52,8 @@ class BatchGradient {
  private:
   void build(const ElmanNetwork& net);
   void split_inputs(const ElmanNetwork& net);
+  void load_weights(const ElmanNetwork& net);
+  bool same_structure(const ElmanNetwork& net) const;
   bool build_recurrence(const ElmanNetwork& net, const std::vector<int>& input_index);
   void unpack_records(int begin, int end);
   void work();  // the second thread: finishes chunks as the sweep publishes them
@@ -63,13 +65,18 @@ class BatchGradient {
   struct Block {
     std::vector<int> units;
     std::vector<int> sources;  // memory order, shared
+    // Weights are copies, refreshed every cycle from their links (*_link:
+    // the index into net.weight, or -1 for a zero).
     std::vector<float> w;      // [position][unit in block]
+    std::vector<int> w_link;
     std::vector<float> bias;
     int lanes = 0;               // 4, 8, 12 or 16: sums in registers, weights padded to lanes
     std::vector<float> padded;   // [position][lane]
+    std::vector<int> padded_link;
     // Fast mode: input sources taken out of `sources`, precomputed for all patterns.
     std::vector<int> static_inputs;
     Eigen::MatrixXf w_static;    // units × static inputs
+    std::vector<int> w_static_link;  // its column-major data's links
     Eigen::MatrixXf pre;         // units × patterns
     bool uniform_tanh = false;  // all Act_TanH with Out_Identity: the block's tanh at once
     bool has_output = false;
@@ -104,10 +111,14 @@ class BatchGradient {
   int slope_row_stride(const Block& b) const { return use_recurrence_ ? record_stride_ : b.stride; }
 
   bool fast_, portable_;
+  bool built_ = false;
+  ElmanNetwork built_for_;  // its structure (weights are not used)
   // The recurrence runs in recurrence.h's kernel when the net has its shape;
   // the second thread then lays the records out for the other steps.
   bool use_recurrence_ = false;
+  bool fused_ = false;  // fast mode on AVX-512: the other steps' sums with fused multiply-adds
   Recurrence recurrence_;
+  std::vector<int> recurrence_weight_link_;  // recurrence_.weight's links
   std::vector<float> records_;      // record_stride_ per pattern
   int record_stride_ = 0;
   std::vector<float*> activation_rows_;  // the block's deriv_ rows
@@ -124,6 +135,7 @@ class BatchGradient {
   struct SmallContext {
     int unit, links;
     int src[2];
+    int link[2];
     float w[2];
   };
   std::vector<SmallContext> small_contexts_;
@@ -133,6 +145,7 @@ class BatchGradient {
   // last output first, and those outputs' delta_ rows.
   struct Back {
     std::vector<float> w;
+    std::vector<int> links;
     std::vector<int> outputs;
     std::vector<const float*> rows;
   };
