@@ -153,7 +153,7 @@ float quickprop_delta_hidden(float deriv, float acc) {
 // The vectors are plain IEEE float lanes (no FMA), so the vector width does
 // not change a single rounding.
 template <typename V, int RB, int JV>
-inline __attribute__((always_inline)) void slope_tile(float* t, int stride, const float* const* delta,
+inline __attribute__((always_inline)) void slope_tile(float* t, int stride, const float* const* delta, int delta_stride,
                                                       const float* x, int x_stride, int begin, int end) {
   constexpr int W = sizeof(V) / sizeof(float);
   V acc[RB][JV];
@@ -165,7 +165,7 @@ inline __attribute__((always_inline)) void slope_tile(float* t, int stride, cons
     for (int v = 0; v < JV; ++v) std::memcpy(&xs[v], row + v * W, sizeof(V));
     for (int r = 0; r < RB; ++r) {
       // m - (+0) is m in every lane, -0 included: a plain broadcast.
-      const V nd = -delta[r][p] - V{};
+      const V nd = -delta[r][static_cast<size_t>(p) * delta_stride] - V{};
       for (int v = 0; v < JV; ++v) acc[r][v] = acc[r][v] + nd * xs[v];
     }
   }
@@ -174,43 +174,43 @@ inline __attribute__((always_inline)) void slope_tile(float* t, int stride, cons
 }
 
 template <typename V, int RB>
-inline __attribute__((always_inline)) void slope_rows(float* t, int stride, const float* const* delta,
+inline __attribute__((always_inline)) void slope_rows(float* t, int stride, const float* const* delta, int delta_stride,
                                                       const float* x, int x_stride, int begin, int end) {
   constexpr int W = sizeof(V) / sizeof(float);
   int j = 0;
-  for (; j + 2 * W <= stride; j += 2 * W) slope_tile<V, RB, 2>(t + j, stride, delta, x + j, x_stride, begin, end);
+  for (; j + 2 * W <= stride; j += 2 * W) slope_tile<V, RB, 2>(t + j, stride, delta, delta_stride, x + j, x_stride, begin, end);
   if constexpr (W == 16) {
     // stride is a multiple of 8 only
-    if (j + W <= stride) slope_tile<V, RB, 1>(t + j, stride, delta, x + j, x_stride, begin, end), j += W;
-    if (j < stride) slope_tile<Float8, RB, 1>(t + j, stride, delta, x + j, x_stride, begin, end);
+    if (j + W <= stride) slope_tile<V, RB, 1>(t + j, stride, delta, delta_stride, x + j, x_stride, begin, end), j += W;
+    if (j < stride) slope_tile<Float8, RB, 1>(t + j, stride, delta, delta_stride, x + j, x_stride, begin, end);
   } else {
-    if (j < stride) slope_tile<V, RB, 1>(t + j, stride, delta, x + j, x_stride, begin, end);
+    if (j < stride) slope_tile<V, RB, 1>(t + j, stride, delta, delta_stride, x + j, x_stride, begin, end);
   }
 }
 
 // stride: a multiple of 8.
 template <typename V>
-inline __attribute__((always_inline)) void slope_block(float* t, int units, int stride, const float* const* delta,
+inline __attribute__((always_inline)) void slope_block(float* t, int units, int stride, const float* const* delta, int delta_stride,
                                                        const float* x, int x_stride, int begin, int end) {
   int r = 0;
-  for (; r + 4 <= units; r += 4) slope_rows<V, 4>(t + r * stride, stride, delta + r, x, x_stride, begin, end);
+  for (; r + 4 <= units; r += 4) slope_rows<V, 4>(t + r * stride, stride, delta + r, delta_stride, x, x_stride, begin, end);
   switch (units - r) {
-    case 3: slope_rows<V, 3>(t + r * stride, stride, delta + r, x, x_stride, begin, end); break;
-    case 2: slope_rows<V, 2>(t + r * stride, stride, delta + r, x, x_stride, begin, end); break;
-    case 1: slope_rows<V, 1>(t + r * stride, stride, delta + r, x, x_stride, begin, end); break;
+    case 3: slope_rows<V, 3>(t + r * stride, stride, delta + r, delta_stride, x, x_stride, begin, end); break;
+    case 2: slope_rows<V, 2>(t + r * stride, stride, delta + r, delta_stride, x, x_stride, begin, end); break;
+    case 1: slope_rows<V, 1>(t + r * stride, stride, delta + r, delta_stride, x, x_stride, begin, end); break;
     default: break;
   }
 }
 
-void slope_block_sse(float* t, int units, int stride, const float* const* delta, const float* x, int x_stride, int begin,
+void slope_block_sse(float* t, int units, int stride, const float* const* delta, int delta_stride, const float* x, int x_stride, int begin,
                      int end) {
-  slope_block<Float4>(t, units, stride, delta, x, x_stride, begin, end);
+  slope_block<Float4>(t, units, stride, delta, delta_stride, x, x_stride, begin, end);
 }
 
 // AVX2 only widens the lanes; chosen at run time where the CPU has it.
-__attribute__((target("avx2"))) void slope_block_avx2(float* t, int units, int stride, const float* const* delta,
+__attribute__((target("avx2"))) void slope_block_avx2(float* t, int units, int stride, const float* const* delta, int delta_stride,
                                                       const float* x, int x_stride, int begin, int end) {
-  slope_block<Float8>(t, units, stride, delta, x, x_stride, begin, end);
+  slope_block<Float8>(t, units, stride, delta, delta_stride, x, x_stride, begin, end);
 }
 
 // out[p] = (((0 + w[0] rows[0][p]) + w[1] rows[1][p]) + ...) for p in begin..end:
@@ -257,16 +257,16 @@ void exact_weighted_rows(const float* const* rows, const float* w, int m, float*
   else weighted_rows_sse(rows, w, m, out, begin, end);
 }
 
-__attribute__((target("avx512f"))) void slope_block_avx512(float* t, int units, int stride, const float* const* delta,
+__attribute__((target("avx512f"))) void slope_block_avx512(float* t, int units, int stride, const float* const* delta, int delta_stride,
                                                             const float* x, int x_stride, int begin, int end) {
-  slope_block<Float16>(t, units, stride, delta, x, x_stride, begin, end);
+  slope_block<Float16>(t, units, stride, delta, delta_stride, x, x_stride, begin, end);
 }
 
 // Fast mode: the same kernels with fused multiply-adds (one rounding per
 // term instead of two, half the operations).
 __attribute__((target("avx512f,fma"), optimize("fp-contract=fast"))) void fused_slopes(
-    float* t, int units, int stride, const float* const* delta, const float* x, int x_stride, int begin, int end) {
-  slope_block<Float16>(t, units, stride, delta, x, x_stride, begin, end);
+    float* t, int units, int stride, const float* const* delta, int delta_stride, const float* x, int x_stride, int begin, int end) {
+  slope_block<Float16>(t, units, stride, delta, delta_stride, x, x_stride, begin, end);
 }
 
 __attribute__((target("avx512f,fma"), optimize("fp-contract=fast"))) void fused_weighted_rows(
@@ -274,11 +274,11 @@ __attribute__((target("avx512f,fma"), optimize("fp-contract=fast"))) void fused_
   weighted_rows<Float16>(rows, w, m, out, begin, end);
 }
 
-void exact_slopes(float* t, int units, int stride, const float* const* delta, const float* x, int x_stride, int begin, int end) {
+void exact_slopes(float* t, int units, int stride, const float* const* delta, int delta_stride, const float* x, int x_stride, int begin, int end) {
   static const bool avx512 = __builtin_cpu_supports("avx512f"), avx2 = __builtin_cpu_supports("avx2");
-  if (avx512) slope_block_avx512(t, units, stride, delta, x, x_stride, begin, end);
-  else if (avx2) slope_block_avx2(t, units, stride, delta, x, x_stride, begin, end);
-  else slope_block_sse(t, units, stride, delta, x, x_stride, begin, end);
+  if (avx512) slope_block_avx512(t, units, stride, delta, delta_stride, x, x_stride, begin, end);
+  else if (avx2) slope_block_avx2(t, units, stride, delta, delta_stride, x, x_stride, begin, end);
+  else slope_block_sse(t, units, stride, delta, delta_stride, x, x_stride, begin, end);
 }
 
 // One output's errors over patterns begin..end: d = target - out; where
@@ -511,7 +511,7 @@ bool BatchGradient::build_recurrence(const ElmanNetwork& net, const std::vector<
       context = context || record_lane_[src] >= kRecurrenceLanes;
     }
     s.window = hidden ? 0 : kRecurrenceLanes;
-    const int window_end = input ? record_stride(inputs) : hidden && !context ? kRecurrenceLanes : 2 * kRecurrenceLanes;
+    const int window_end = input ? delta_lane(inputs) : hidden && !context ? kRecurrenceLanes : 2 * kRecurrenceLanes;
     s.stride = window_end - s.window;
     for (size_t j = 0; j < s.sources.size(); ++j) {
       const int src = s.sources[j];
@@ -522,6 +522,25 @@ bool BatchGradient::build_recurrence(const ElmanNetwork& net, const std::vector<
     s.from_rows = hidden && !context && !input;
   }
   recurrence_weight_link_ = std::move(weight_link);
+  // The backward step: one output block of Act_IdentityPlusBias units, all
+  // the outputs in order, summing from the block's units only.
+  const Block* out = slope_blocks_.size() == 2 ? &slope_blocks_[1] : nullptr;
+  backward_capable_ = fast_ && out && slope_blocks_[0].units == b.units && out->units == net.outputs &&
+                      out->from_rows && out->identity_plus_bias && net.outputs.size() <= kRecurrenceLanes;
+  out_weight_link_.clear();
+  back_weight_link_.clear();
+  if (backward_capable_) {
+    const size_t outputs = net.outputs.size(), positions = out->sources.size();
+    k.outputs = static_cast<int>(outputs);
+    out_weight_link_.assign(kRecurrenceLanes * kRecurrenceLanes, -1);
+    back_weight_link_.assign(outputs * kRecurrenceLanes, -1);
+    for (size_t j = 0; j < positions; ++j)
+      for (size_t o = 0; o < outputs; ++o) {
+        const int lane = record_lane_[out->sources[j]], link = out->w_link[j * outputs + o];
+        out_weight_link_[lane * kRecurrenceLanes + o] = link;
+        back_weight_link_[o * kRecurrenceLanes + lane] = link;
+      }
+  }
   return true;
 }
 
@@ -593,6 +612,9 @@ void BatchGradient::load_weights(const ElmanNetwork& net) {
   if (use_recurrence_) {
     Recurrence& k = recurrence_;
     fill(k.weight, recurrence_weight_link_);
+    fill(k.out_weight, out_weight_link_);
+    fill(k.back_weight, back_weight_link_);
+    for (size_t o = 0; backward_capable_ && o < net.outputs.size(); ++o) k.out_bias[o] = net.bias[net.outputs[o]];
     const Block& b = hidden_blocks_[0];
     for (size_t r = 0; r < b.units.size(); ++r) k.bias[r] = b.bias[r];
     for (size_t m = 0; m < small_contexts_.size(); ++m) {
@@ -614,8 +636,7 @@ bool BatchGradient::same_structure(const ElmanNetwork& net) const {
 void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const PatternData& patterns, int begin,
                           int end) {
   if (use_recurrence_) {
-    run_recurrence(recurrence_, patterns.input.data(), patterns.inputs, recurrence_context_, records_.data(), begin,
-                   end);
+    run_recurrence(recurrence_, recurrence_data_, begin, end);
     return;
   }
   const size_t n = static_cast<size_t>(n_);
@@ -724,6 +745,18 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
 
 void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns, bool quickprop, float dmax,
                            int begin, int end) {
+  if (backward_) {
+    // The kernel took the output step: the block's error signals, then the slope sums.
+    error_ += run_hidden_deltas(recurrence_, records_.data(), patterns.inputs, begin, end);
+    float* tile = tiles_.data();
+    for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
+      const Block& b = slope_blocks_[bi];
+      fused_slopes(tile, static_cast<int>(b.units.size()), b.stride, b.delta_rows.data(), record_stride_,
+                   slope_rows(bi), record_stride_, begin, end);
+      tile += b.units.size() * b.stride;
+    }
+    return;
+  }
   if (use_recurrence_) unpack_records(begin, end);
   const size_t n = static_cast<size_t>(n_);
   // Outputs from the sources the sweep laid out per pattern; the units of a
@@ -865,7 +898,7 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
     const Block& b = slope_blocks_[bi];
     const size_t r_count = b.units.size();
     if (!any_skip) {
-      (fused_ ? fused_slopes : exact_slopes)(tile, static_cast<int>(r_count), b.stride, b.delta_rows.data(),
+      (fused_ ? fused_slopes : exact_slopes)(tile, static_cast<int>(r_count), b.stride, b.delta_rows.data(), 1,
                                              slope_rows(bi), slope_row_stride(b), begin, end);
       tile += r_count * b.stride;
       continue;
@@ -908,16 +941,37 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
   delta_.resize(units * n);
   skip_.resize(net.outputs.size() * n);
   e_.resize(n);
+  reset_contexts(net, state);
   for (Back& back : back_) {
     back.rows.clear();
     for (int o : back.outputs) back.rows.push_back(delta_.data() + o * n);
+  }
+  if (use_recurrence_) {
+    backward_ = backward_capable_ && !quickprop && dmax < 0.0f;
+    recurrence_.outputs_step = backward_;
+    record_stride_ = record_stride(patterns.inputs, backward_);
+    records_.resize(n * record_stride_);
+    activation_rows_.clear();
+    for (int u : hidden_blocks_[0].units) activation_rows_.push_back(deriv_.data() + u * n);
+    RecurrenceData& d = recurrence_data_;
+    d.inputs = patterns.input.data();
+    d.input_count = patterns.inputs;
+    d.targets = patterns.target.data();
+    d.record = records_.data();
+    for (size_t m = 0; m < net.contexts.size(); ++m) d.context[m] = state.out[net.contexts[m]];
   }
   slope_x_.resize(slope_blocks_.size());
   for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
     Block& b = slope_blocks_[bi];
     if (use_recurrence_) {
       b.delta_rows.clear();
-      for (int u : b.units) b.delta_rows.push_back(delta_.data() + u * n);
+      // With the backward step the error signals are in the records: the
+      // block's in its lanes, the outputs' in theirs.
+      const float* deltas = records_.data() + delta_lane(patterns.inputs);
+      for (size_t r = 0; r < b.units.size(); ++r)
+        b.delta_rows.push_back(!backward_ ? delta_.data() + b.units[r] * n
+                               : bi == 0  ? deltas + record_lane_[b.units[r]]
+                                          : deltas + kRecurrenceLanes + r);
       b.source_rows.clear();
       if (b.from_rows)
         for (int src : b.sources) b.source_rows.push_back(deriv_.data() + src * n);
@@ -945,14 +999,6 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
       for (size_t j = 0; j < b.sources.size(); ++j) tiles_[at + b.column[j]] = g[net.unit_count + net.link_begin[u] + j];
       tiles_[at + b.bias_column] = g[u];
     }
-  reset_contexts(net, state);
-  if (use_recurrence_) {
-    record_stride_ = record_stride(patterns.inputs);
-    records_.resize(n * record_stride_);
-    activation_rows_.clear();
-    for (int u : hidden_blocks_[0].units) activation_rows_.push_back(deriv_.data() + u * n);
-    for (size_t m = 0; m < net.contexts.size(); ++m) recurrence_context_[m] = state.out[net.contexts[m]];
-  }
   error_ = 0.0f;
   if (n_ < 2 * kChunk) {
     sweep(net, state, patterns, 0, n_);
@@ -977,12 +1023,12 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
     const float* rec = records_.data() + (n - 1) * record_stride_;
     for (int u : hidden_blocks_[0].units) state.act[u] = state.out[u] = rec[record_lane_[u]];
     for (size_t m = 0; m < net.contexts.size(); ++m)
-      state.act[net.contexts[m]] = state.out[net.contexts[m]] = recurrence_context_[m];
+      state.act[net.contexts[m]] = state.out[net.contexts[m]] = recurrence_data_.context[m];
   }
   for (size_t k = 0; k < net.outputs.size(); ++k) {
     const int o = net.outputs[k];
-    state.act[o] = last_output_act_[k];
-    state.out[o] = out_t_[o * n + n - 1];
+    state.act[o] = backward_ ? recurrence_data_.last_output[k] : last_output_act_[k];
+    state.out[o] = backward_ ? recurrence_data_.last_output[k] : out_t_[o * n + n - 1];
   }
   const float* tile = tiles_.data();
   for (const Block& b : slope_blocks_)

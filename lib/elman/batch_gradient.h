@@ -123,7 +123,11 @@ class BatchGradient {
   int record_stride_ = 0;
   std::vector<float*> activation_rows_;  // the block's deriv_ rows
   std::vector<int> record_lane_;    // unit -> lane of the record holding its output, or -1
-  float recurrence_context_[kRecurrenceLanes] = {};
+  RecurrenceData recurrence_data_;
+  // Fast mode: the kernel can take the backward step (recurrence.h); it does
+  // when the cycle has no error tolerance and is not Quickprop's.
+  bool backward_capable_ = false, backward_ = false;
+  std::vector<int> out_weight_link_, back_weight_link_;  // recurrence_'s backward weights' links
   std::vector<Block> hidden_blocks_;  // in an order that respects dependencies
   std::vector<Block> slope_blocks_;   // hidden and output units, for the slope sums
   std::vector<int> trained_;          // hidden (topological) then outputs

@@ -75,11 +75,39 @@ AVX512 __m512 fused_term(const float* w, __m512 x, __m512 sum) { return _mm512_f
 
 AVX512 __m512 broadcast_lane(__m512 v, int lane) { return _mm512_permutexvar_ps(_mm512_set1_epi32(lane), v); }
 
-__attribute__((target("avx512f,avx512dq"))) void run(const Recurrence& r, const float* inputs, int input_count,
-                                                      float* context, float* record, int begin, int end) {
+// Fast mode's backward step for one pattern (see Recurrence); returns the
+// pattern's SSE.
+// sum over i < count of w[i] x[i] (w: 16 lanes per term) in four chains,
+// so that its latency does not exceed the recurrence's.
+AVX512 __m512 sum4(const float* w, const float* x, int count) {
+  __m512 a0 = _mm512_setzero_ps(), a1 = a0, a2 = a0, a3 = a0;
+  int i = 0;
+  for (; i + 4 <= count; i += 4) {
+    a0 = fused_term(w + 16 * i, _mm512_set1_ps(x[i]), a0);
+    a1 = fused_term(w + 16 * (i + 1), _mm512_set1_ps(x[i + 1]), a1);
+    a2 = fused_term(w + 16 * (i + 2), _mm512_set1_ps(x[i + 2]), a2);
+    a3 = fused_term(w + 16 * (i + 3), _mm512_set1_ps(x[i + 3]), a3);
+  }
+  for (; i < count; ++i) a0 = fused_term(w + 16 * i, _mm512_set1_ps(x[i]), a0);
+  return _mm512_add_ps(_mm512_add_ps(a0, a1), _mm512_add_ps(a2, a3));
+}
+
+// The lanes are broadcast from the record, where they were just stored: a
+// load each, which leaves the shuffle unit to the recurrence.
+AVX512 __m512 output_step(const Recurrence& r, const float* target, __mmask16 outputs, float* rec, int deltas) {
+  const __m512 o = _mm512_add_ps(_mm512_loadu_ps(r.out_bias), sum4(r.out_weight.data(), rec, r.hidden));
+  _mm512_storeu_ps(rec + deltas + kRecurrenceLanes, _mm512_sub_ps(_mm512_maskz_loadu_ps(outputs, target), o));
+  return o;
+}
+
+__attribute__((target("avx512f,avx512dq"))) void run(const Recurrence& r, RecurrenceData& data, int begin, int end) {
   const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
   const __mmask16 bias_lane = static_cast<__mmask16>(1u << kBiasLane);
-  const int stride = record_stride(input_count);
+  const int input_count = data.input_count;
+  const float* inputs = data.inputs;
+  float* record = data.record;
+  const int stride = record_stride(input_count, r.outputs_step), deltas = delta_lane(input_count);
+  const __mmask16 outputs = static_cast<__mmask16>((1u << r.outputs) - 1);
   const __m512 bias = _mm512_loadu_ps(r.bias);
   const __m512 w0 = _mm512_loadu_ps(r.w0), w1 = _mm512_loadu_ps(r.w1);
   const __m512i from0 = _mm512_loadu_si512(r.from0), from1 = _mm512_loadu_si512(r.from1);
@@ -88,8 +116,13 @@ __attribute__((target("avx512f,avx512dq"))) void run(const Recurrence& r, const 
   const int positions = static_cast<int>(r.source.size());
   const int* source = r.source.data();
   const float* weight = r.weight.data();
-  __m512 c = _mm512_loadu_ps(context);
+  __m512 c = _mm512_loadu_ps(data.context);
+  // The output step of pattern p - 1 comes first in pattern p: its inputs
+  // are ready, so it runs beside the recurrence instead of queueing behind it.
   for (int p = begin; p < end; ++p) {
+    if (r.outputs_step && p > begin)
+      output_step(r, data.targets + static_cast<size_t>(p - 1) * r.outputs, outputs,
+                  record + static_cast<size_t>(p - 1) * stride, deltas);
     __m512 s;
     const float* in = inputs + static_cast<size_t>(p) * input_count;
     if (!r.fast) {
@@ -148,7 +181,10 @@ __attribute__((target("avx512f,avx512dq"))) void run(const Recurrence& r, const 
     const __m512 first = _mm512_add_ps(zero, _mm512_mul_ps(w0, x0));
     c = _mm512_mask_add_ps(first, two, first, _mm512_mul_ps(w1, x1));
   }
-  _mm512_storeu_ps(context, c);
+  if (r.outputs_step && end > begin)
+    _mm512_storeu_ps(data.last_output, output_step(r, data.targets + static_cast<size_t>(end - 1) * r.outputs,
+                                                   outputs, record + static_cast<size_t>(end - 1) * stride, deltas));
+  _mm512_storeu_ps(data.context, c);
 }
 
 __attribute__((target("avx512f"))) void transpose(const float* records, int stride, int lanes, float* const* rows,
@@ -163,7 +199,26 @@ __attribute__((target("avx512f"))) void transpose(const float* records, int stri
   }
 }
 
+__attribute__((target("avx512f,avx512dq"))) float hidden_deltas(const Recurrence& r, float* records, int input_count,
+                                                        int begin, int end) {
+  const int stride = record_stride(input_count, true), deltas = delta_lane(input_count);
+  float error = 0.0f;
+  for (int p = begin; p < end; ++p) {
+    float* rec = records + static_cast<size_t>(p) * stride;
+    const __m512 h = _mm512_loadu_ps(rec);
+    const __m512 d = _mm512_loadu_ps(rec + deltas + kRecurrenceLanes);
+    error += _mm512_reduce_add_ps(_mm512_mul_ps(d, d));
+    const __m512 acc = sum4(r.back_weight.data(), rec + deltas + kRecurrenceLanes, r.outputs);
+    _mm512_storeu_ps(rec + deltas, _mm512_mul_ps(_mm512_fnmadd_ps(h, h, _mm512_set1_ps(1.0f)), acc));  // tanh' = 1 - h²
+  }
+  return error;
+}
+
 }  // namespace
+
+float run_hidden_deltas(const Recurrence& r, float* records, int input_count, int begin, int end) {
+  return hidden_deltas(r, records, input_count, begin, end);
+}
 
 void transpose_lanes(const float* records, int stride, int lanes, float* const* rows, int begin, int end) {
   transpose(records, stride, lanes, rows, begin, end);
@@ -174,9 +229,8 @@ bool recurrence_supported() {
   return yes;
 }
 
-void run_recurrence(const Recurrence& r, const float* inputs, int input_count, float* context, float* record,
-                    int begin, int end) {
-  run(r, inputs, input_count, context, record, begin, end);
+void run_recurrence(const Recurrence& r, RecurrenceData& data, int begin, int end) {
+  run(r, data, begin, end);
 }
 
 }  // namespace elman

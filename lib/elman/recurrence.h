@@ -13,7 +13,11 @@
 // is bit for bit that of the per-pattern loop. Fast: the sums run in
 // several chains with fused multiply-adds, the input units' part apart from
 // the contexts' (so it does not wait for the previous pattern), and tanh is
-// a rational approximation (absolute error under 1e-6).
+// a rational approximation (absolute error under 1e-6). Fast mode can also
+// take the output step (outputs Act_IdentityPlusBias summing from the block
+// only, no error tolerance): the outputs and their error signals;
+// run_hidden_deltas then gives the block's and the error, and only the
+// slope sums remain.
 #include <vector>
 
 namespace elman {
@@ -24,7 +28,12 @@ constexpr int kRecurrenceLanes = 16;
 // pattern's inputs. Lanes 15 and 31 hold 1, so a row of the record can
 // serve as a slope row with its bias column.
 constexpr int kBiasLane = kRecurrenceLanes - 1;
-inline int record_stride(int inputs) { return 2 * kRecurrenceLanes + (inputs + 15) / 16 * 16; }
+// With the output step, the hidden units' and then the outputs' error
+// signals (SNNS's delta) follow, 16 lanes each, from lane delta_lane.
+inline int delta_lane(int inputs) { return 2 * kRecurrenceLanes + (inputs + 15) / 16 * 16; }
+inline int record_stride(int inputs, bool outputs_step) {
+  return delta_lane(inputs) + (outputs_step ? 2 * kRecurrenceLanes : 0);
+}
 
 struct Recurrence {
   bool fast = false;
@@ -44,16 +53,38 @@ struct Recurrence {
   int from0[kRecurrenceLanes] = {}, from1[kRecurrenceLanes] = {};
   float w0[kRecurrenceLanes] = {}, w1[kRecurrenceLanes] = {};
   unsigned two_links = 0;
+  // The output step (fast mode): output k = out_bias[k] + sum over block
+  // lanes j of out_weight[j][k] h[j], its error signal d[k] = target - output;
+  // hidden lane j's error: sum over k of back_weight[k][j] d[k].
+  bool outputs_step = false;
+  int outputs = 0;
+  std::vector<float> out_weight, back_weight;
+  float out_bias[kRecurrenceLanes] = {};
+};
+
+// One call's data. inputs, targets: pattern-major rows. context: the 16
+// context lanes, carried from call to call. record: record_stride() floats
+// per pattern. last_output: with the output step, the outputs of the
+// call's last pattern.
+struct RecurrenceData {
+  const float* inputs = nullptr;
+  int input_count = 0;
+  const float* targets = nullptr;
+  float* record = nullptr;
+  float context[kRecurrenceLanes] = {};
+  float last_output[kRecurrenceLanes] = {};
 };
 
 // Whether this CPU can run it (AVX-512F and DQ).
 bool recurrence_supported();
 
-// Patterns begin..end. inputs: pattern-major rows of input_count floats.
-// context: the 16 context lanes, carried from call to call. record:
-// record_stride(input_count) floats per pattern.
-void run_recurrence(const Recurrence& r, const float* inputs, int input_count, float* context, float* record,
-                    int begin, int end);
+// Patterns begin..end.
+void run_recurrence(const Recurrence& r, RecurrenceData& data, int begin, int end);
+
+// After the output step: the block's error signals of patterns begin..end,
+// (1 - h²) times the back-propagated error, into their record lanes.
+// Returns the patterns' SSE.
+float run_hidden_deltas(const Recurrence& r, float* records, int input_count, int begin, int end);
 
 // rows[i][p] = records[p][lane i] for i < lanes and p in begin..end: the
 // record's lanes as rows across patterns.
