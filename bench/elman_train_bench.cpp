@@ -1,11 +1,16 @@
 // The paper workload (golden/train/paper-init): 16-10-12 Elman net, 3000
 // patterns, JE_Weights(0.0001, -0.0001, 0, 1, 0.2) seed 7, JE_Rprop 0.001 0.01
 // 5 0, 1000 cycles, in exact and in fast mode. SNNS 4.3 takes 3.35 s.
-// Usage: elman_train_bench [CASE_DIR] [CYCLES] [exact|fast]
+// Each mode runs RUNS times (default 5); the median and the fastest run are
+// reported, because a shared virtual machine's speed varies between runs.
+// (CPU times count the waiting thread's spinning too.)
+// Usage: elman_train_bench [CASE_DIR] [CYCLES] [exact|fast|both] [RUNS]
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <string>
+#include <vector>
 
 #include "lib/cli/io.h"
 #include "lib/elman/files.h"
@@ -59,15 +64,30 @@ int main(int argc, char** argv) {
     elman::LoadedNet loaded = elman::load_net(net_text.text, net_text.name);
     elman::PatternData patterns = elman::load_patterns(pat_text.text, pat_text.name);
     const double steps = static_cast<double>(patterns.count) * cycles;
-    const std::string only = argc > 3 ? argv[3] : "";
-    Run exact = only == "fast" ? Run{1, 1, 1, 1} : train(loaded, patterns, cycles, false);
-    Run fast = only == "exact" ? Run{1, 1, 1, 1} : train(loaded, patterns, cycles, true);
-    std::printf("exact: %.3f s (cpu %.3f s, main thread %.3f s), %.3g pattern-steps/s, final MSE %.9g\n", exact.seconds,
-                exact.cpu_seconds, exact.main_seconds, steps / exact.seconds, exact.mse);
-    std::printf("fast:  %.3f s (cpu %.3f s, main thread %.3f s), %.3g pattern-steps/s, final MSE %.9g (%+.3f%% vs exact)\n",
-                fast.seconds, fast.cpu_seconds, fast.main_seconds, steps / fast.seconds, fast.mse,
-                100.0 * (fast.mse - exact.mse) / exact.mse);
-    std::printf("SNNS 4.3: 3.35 s; speed-up exact %.1fx, fast %.1fx\n", 3.35 / exact.seconds, 3.35 / fast.seconds);
+    const std::string only = argc > 3 ? argv[3] : "both";
+    const int runs = argc > 4 ? std::max(1, std::stoi(argv[4])) : 5;
+    // Runs sorted by wall time: [0] the fastest, [runs / 2] the median.
+    const auto repeat = [&](bool fast) {
+      std::vector<Run> r;
+      for (int i = 0; i < runs; ++i) r.push_back(train(loaded, patterns, cycles, fast));
+      std::sort(r.begin(), r.end(), [](const Run& a, const Run& b) { return a.seconds < b.seconds; });
+      return r;
+    };
+    const std::vector<Run> exact = only == "fast" ? std::vector<Run>{} : repeat(false);
+    const std::vector<Run> fast = only == "exact" ? std::vector<Run>{} : repeat(true);
+    const auto report = [&](const char* name, const std::vector<Run>& r) {
+      if (r.empty()) return;
+      const Run& m = r[r.size() / 2];
+      std::printf("%s median %.3f s (fastest %.3f s; cpu %.3f s, main thread %.3f s), %.3g pattern-steps/s, "
+                  "speed-up over SNNS 4.3's 3.35 s %.1fx (fastest %.1fx), final MSE %.9g\n",
+                  name, m.seconds, r[0].seconds, m.cpu_seconds, m.main_seconds, steps / m.seconds, 3.35 / m.seconds,
+                  3.35 / r[0].seconds, m.mse);
+    };
+    std::printf("%d cycles of %d patterns, %d runs per mode\n", cycles, patterns.count, runs);
+    report("exact:", exact);
+    report("fast: ", fast);
+    if (!exact.empty() && !fast.empty())
+      std::printf("fast final MSE %+.3f%% vs exact\n", 100.0 * (fast[0].mse - exact[0].mse) / exact[0].mse);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "elman_train_bench: %s\n", e.what());
     return 1;
