@@ -912,7 +912,7 @@ void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns,
         if (k >= 0 && skip_[k * n + p]) continue;
         const float nd = -delta_[u * n + p];
         float* t = tile + r * b.stride;
-        for (int j = 0; j <= b.bias_column; ++j) t[j] = t[j] + nd * x[j];  // x[bias_column] = 1
+        for (int j = 0; j < b.stride; ++j) t[j] = t[j] + nd * x[j];  // x[bias_column] = 1
       }
     }
     tile += r_count * b.stride;

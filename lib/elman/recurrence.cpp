@@ -214,7 +214,16 @@ __attribute__((target("avx512f,avx512dq"))) float hidden_deltas(const Recurrence
   return error;
 }
 
+__attribute__((target("avx512f,avx512dq"))) void fast_tanh_groups(const float* x, float* y, int n) {
+  for (int i = 0; i < n; i += 16) {
+    const __mmask16 m = static_cast<__mmask16>(n - i >= 16 ? 0xffff : (1u << (n - i)) - 1);
+    _mm512_mask_storeu_ps(y + i, m, tanh16_fast(_mm512_maskz_loadu_ps(m, x + i)));
+  }
+}
+
 }  // namespace
+
+void fast_tanh(const float* x, float* y, int n) { fast_tanh_groups(x, y, n); }
 
 float run_hidden_deltas(const Recurrence& r, float* records, int input_count, int begin, int end) {
   return hidden_deltas(r, records, input_count, begin, end);

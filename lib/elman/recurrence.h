@@ -86,6 +86,9 @@ void run_recurrence(const Recurrence& r, RecurrenceData& data, int begin, int en
 // Returns the patterns' SSE.
 float run_hidden_deltas(const Recurrence& r, float* records, int input_count, int begin, int end);
 
+// Fast mode's tanh, y[i] for x[i], i < n (what the kernel applies).
+void fast_tanh(const float* x, float* y, int n);
+
 // rows[i][p] = records[p][lane i] for i < lanes and p in begin..end: the
 // record's lanes as rows across patterns.
 void transpose_lanes(const float* records, int stride, int lanes, float* const* rows, int begin, int end);

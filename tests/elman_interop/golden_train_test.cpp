@@ -110,6 +110,28 @@ TEST_P(GoldenTrain, ToolsReproduceSnns) {
   }
 }
 
+// The benchmark's workload (issue: --fast within 1% of exact's final MSE):
+// the paper-init case's net, patterns and settings, 1000 cycles.
+TEST(GoldenTrain, FastModeEndsWithinOnePercentOfExact) {
+  REQUIRE_SHARED();
+  const std::string dir = shared_path("golden/train/paper-init");
+  const std::string out = test_support::temp_dir();
+  const std::string base = tool_path("elman-train") + " --quiet --net " + dir + "/start.net --patterns " + dir +
+                           "/train.pat --learn-func JE_Rprop --learn-params 0.001 0.01 5 0 --init-func JE_Weights "
+                           "--init-params 0.0001 -0.0001 0 1 0.2 --seed 7 --cycles 1000 -o " + out + "/net";
+  double mse[2] = {0, 0};
+  for (int fast = 0; fast < 2; ++fast) {
+    const std::string log = out + "/log" + std::to_string(fast) + ".tsv";
+    auto result = run(base + (fast ? " --fast" : "") + " --log " + log);
+    ASSERT_EQ(result.exit_code, 0) << result.err;
+    auto rows = lines(read_file(log));
+    ASSERT_EQ(rows.size(), 1001u);
+    mse[fast] = std::stod(fields(rows.back())[2]);
+  }
+  EXPECT_GT(mse[0], 0.0);
+  EXPECT_NEAR(mse[1], mse[0], 0.01 * mse[0]);
+}
+
 INSTANTIATE_TEST_SUITE_P(Cases, GoldenTrain,
                          ::testing::Values("eight-rprop", "eight-rprop-wd", "eight-bp", "eight-momentum",
                                            "eight-quickprop", "eight-init", "paper-rprop", "paper-init"),

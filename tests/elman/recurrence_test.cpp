@@ -1,0 +1,158 @@
+// The AVX-512 recurrence (recurrence.h) and the batch engine around it: bit
+// for bit the per-pattern loop on the shapes the kernel takes (and on the
+// ones just outside it), fast mode close to exact, fast mode's tanh, and
+// the counters the two threads hand over with.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstring>
+#include <thread>
+
+#include "lib/elman/bignet.h"
+#include "lib/elman/init.h"
+#include "lib/elman/progress.h"
+#include "lib/elman/recurrence.h"
+#include "lib/elman/training.h"
+
+namespace {
+
+using namespace elman;
+
+PatternData random_patterns(int count, int inputs, int outputs, long seed) {
+  Drand48 r(seed);
+  PatternData p;
+  p.inputs = inputs;
+  p.outputs = outputs;
+  p.count = count;
+  for (int i = 0; i < count * inputs; ++i) p.input.push_back(static_cast<float>(r.drand48() * 2 - 1));
+  for (int i = 0; i < count * outputs; ++i) p.target.push_back(static_cast<float>(r.drand48() * 2 - 1));
+  return p;
+}
+
+struct Shape {
+  int inputs, hidden, outputs;
+  std::string output_act = "Act_IdentityPlusBias";
+};
+
+ElmanNetwork elman_net(const Shape& s, float self_weight, long seed, NetState& state) {
+  BignetOptions o;
+  o.units = {s.inputs, s.hidden, s.outputs};
+  o.hidden_act = "Act_TanH";
+  o.output_act = s.output_act;
+  ElmanNetwork net = ElmanNetwork::from_file(make_bignet(o), "net");
+  state = net.loaded_state();
+  Drand48 random(seed);
+  je_weights(net, state, {-0.6f, 0.6f, self_weight, 1.0f, 0.2f}, random);
+  return net;
+}
+
+// Batch engine (the kernel where the CPU has AVX-512) against the plain loop.
+void expect_same(const Shape& shape, const std::string& function, const std::vector<float>& params, int patterns,
+                 float self_weight = 0.3f) {
+  NetState state;
+  ElmanNetwork net = elman_net(shape, self_weight, 21, state);
+  PatternData data = random_patterns(patterns, shape.inputs, shape.outputs, 13);
+  ElmanNetwork ref_net = net;
+  NetState ref_state = state;
+  Trainer batch(LearnSpec::from_snns(function, params));
+  Trainer reference = Trainer::reference(LearnSpec::from_snns(function, params));
+  for (int cycle = 1; cycle <= 12; ++cycle) {
+    const float a = batch.train_cycle(net, state, data);
+    const float b = reference.train_cycle(ref_net, ref_state, data);
+    ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "cycle " << cycle << ": " << a << " vs " << b;
+    ASSERT_TRUE(std::isfinite(a)) << "cycle " << cycle << ": the case should train, not diverge";
+  }
+  EXPECT_EQ(net.weight, ref_net.weight);
+  EXPECT_EQ(net.bias, ref_net.bias);
+  EXPECT_EQ(state.act, ref_state.act);
+  EXPECT_EQ(state.out, ref_state.out);
+}
+
+const std::vector<float> kRprop = {0.01f, 1.0f, 0.0f, 0.0f};
+
+TEST(Recurrence, PaperShapeThreaded) { expect_same({16, 10, 12}, "JE_Rprop", kRprop, 700); }
+TEST(Recurrence, PaperShapeOneThread) { expect_same({16, 10, 12}, "JE_Rprop", kRprop, 100); }
+TEST(Recurrence, ZeroSelfWeights) { expect_same({16, 10, 12}, "JE_Rprop", kRprop, 300, 0.0f); }
+TEST(Recurrence, LogisticOutputs) { expect_same({5, 7, 3, "Act_Logistic"}, "JE_Rprop", kRprop, 500); }
+TEST(Recurrence, MoreThanSixteenInputs) { expect_same({21, 6, 2}, "JE_Rprop", kRprop, 400); }
+TEST(Recurrence, FifteenHiddenUnits) { expect_same({4, 15, 16}, "JE_Rprop", kRprop, 400); }
+TEST(Recurrence, SixteenHiddenUnitsFallBack) { expect_same({4, 16, 3}, "JE_Rprop", kRprop, 400); }
+TEST(Recurrence, QuickpropWithTolerance) {
+  expect_same({6, 8, 4}, "JE_Quickprop", {0.002f, 1.75f, 0.0001f, 0.1f, 1.0f}, 600);
+}
+TEST(Recurrence, RpropWithWeightDecay) { expect_same({6, 8, 4}, "JE_Rprop", {0.05f, 10.0f, 3.0f, 1.0f}, 600); }
+
+// Fast mode: the first cycle (same weights) agrees to 1e-4, the error
+// after 40 cycles to 1%.
+void expect_fast_close(const Shape& shape, const std::string& function, const std::vector<float>& params) {
+  NetState state;
+  ElmanNetwork net = elman_net(shape, 0.0f, 9, state);
+  PatternData data = random_patterns(900, shape.inputs, shape.outputs, 17);
+  ElmanNetwork fast_net = net;
+  NetState fast_state = state;
+  auto spec = LearnSpec::from_snns(function, params);
+  Trainer exact(spec), fast(spec, true);
+  float e = 0, f = 0;
+  for (int cycle = 1; cycle <= 40; ++cycle) {
+    e = exact.train_cycle(net, state, data);
+    f = fast.train_cycle(fast_net, fast_state, data);
+    if (cycle == 1) {
+      EXPECT_NEAR(f, e, 1e-4 * e);
+      for (size_t i = 0; i < state.out.size(); ++i) EXPECT_NEAR(fast_state.out[i], state.out[i], 1e-4) << i;
+    }
+    ASSERT_TRUE(std::isfinite(f));
+  }
+  // Later the weights drift apart; the errors stay close.
+  EXPECT_NEAR(f, e, 0.01 * e);
+}
+
+TEST(Recurrence, FastWithOutputStep) { expect_fast_close({16, 10, 12}, "JE_Rprop", kRprop); }
+TEST(Recurrence, FastLogisticOutputs) { expect_fast_close({5, 7, 3, "Act_Logistic"}, "JE_Rprop", kRprop); }
+TEST(Recurrence, FastQuickprop) { expect_fast_close({6, 8, 4}, "JE_Quickprop", {0.0005f, 1.5f, 0.0001f, 0.0f, 1.0f}); }
+
+TEST(Recurrence, FastTanhWithinOneMillionth) {
+  if (!recurrence_supported()) GTEST_SKIP() << "this CPU has no AVX-512: fast mode's kernel does not run here";
+  std::vector<float> x, y;
+  for (int i = -2000000; i <= 2000000; ++i) x.push_back(static_cast<float>(i) * 1e-5f);  // -20 .. 20
+  x.push_back(1e30f);
+  x.push_back(-1e30f);
+  x.push_back(-0.0f);
+  y.resize(x.size());
+  fast_tanh(x.data(), y.data(), static_cast<int>(x.size()));
+  double worst = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    worst = std::max(worst, std::fabs(static_cast<double>(y[i]) - std::tanh(static_cast<double>(x[i]))));
+    ASSERT_LE(std::fabs(y[i]), 1.0f) << x[i];
+  }
+  EXPECT_LT(worst, 1e-6);
+  const float nan = std::nanf("");
+  float out = 0;
+  fast_tanh(&nan, &out, 1);
+  EXPECT_TRUE(std::isnan(out));
+}
+
+TEST(Progress, WaiterSeesEveryValueItWaitsFor) {
+  Progress progress;
+  std::atomic<int> seen{0};
+  std::thread waiter([&] {
+    for (std::uint64_t v = 1; v <= 2000; ++v) {
+      progress.wait_for(v);
+      seen = static_cast<int>(v);
+    }
+  });
+  for (std::uint64_t v = 1; v <= 2000; ++v) progress.publish(v);
+  waiter.join();
+  EXPECT_EQ(seen, 2000);
+}
+
+TEST(Progress, SleepingWaiterIsWoken) {
+  Progress progress;
+  std::thread waiter([&] { progress.wait_for(1); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // past the spinning: the waiter sleeps
+  progress.publish(1);
+  waiter.join();
+  SUCCEED();
+}
+
+}  // namespace
