@@ -199,10 +199,11 @@ int main(int argc, char** argv) {
       "as %.9g. Result files include inputs and teaching outputs, as saveResult(FILE, 1, PAT, TRUE, TRUE).\n"
       "--res continues from the state the last cycle left, --test-res from the state the final test left,\n"
       "as SNNS's saveResult does.\n"
-      "--fast gives up bit-identity with SNNS: hidden Act_TanH layers use a vectorised float approximation\n"
-      "of tanh and the slope sums are matrix products (reordered sums), so errors and weights differ in the\n"
-      "last bits and trajectories drift apart slowly (final errors stay close). It applies to JE_Rprop and\n"
-      "JE_Quickprop on Elman nets; JE_BP, JE_BP_Momentum (online) and Jordan nets always run exact.\n"
+      "--fast gives up bit-identity with SNNS: sums are reordered and use fused multiply-adds, and on CPUs\n"
+      "with AVX-512 a hidden Act_TanH layer uses a rational approximation of tanh (error under 1e-6), so\n"
+      "errors and weights differ in the last bits and trajectories drift apart slowly (final errors stay\n"
+      "close: on the paper's workload, 1000 cycles, within 0.1%). It applies to JE_Rprop and JE_Quickprop on\n"
+      "Elman nets; JE_BP, JE_BP_Momentum (online) and Jordan nets always run exact.\n"
       "The exact mode is bit-identical to SNNS and already runs batched over a second thread.\n"};
   return cli::run_tool(info, argc, argv, options, {}, run);
 }

@@ -2,17 +2,24 @@
 // The gradient of JE_Rprop/JE_Quickprop, reorganised for speed. Exact
 // mode changes not a single rounding: every per-unit sum, every slope sum
 // over the patterns and the error sum keep SNNS's order (ELMAN.md §5.4).
-// Fast mode gives that up: the input units' part of the hidden sums is one
-// matrix product before the sweep (so not bit-identical to SNNS).
 //
 // Only the hidden units and the contexts need to run pattern by pattern
 // (the recurrence): the units of a block side by side in vector lanes, a
-// TanH block's tanh at once (exact_tanh.h). When no context reads an output
-// unit (Elman nets), the outputs, errors, error signals and slope sums are
-// computed afterwards, vectorised across patterns or parameters, on a
-// second thread that follows the sweep chunk by chunk. Vector lanes are
-// plain IEEE float/double lanes without FMA, so AVX2 (used where the CPU
-// has it, chosen at run time) changes no rounding.
+// TanH block's tanh at once (exact_tanh.h). On CPUs with AVX-512 and nets
+// of recurrence.h's shape (one TanH block of up to 15 units, as BigNet's
+// Elman nets), that pass is recurrence.h's register kernel, which leaves a
+// record per pattern; elsewhere it is the generic sweep below. When no
+// context reads an output unit (Elman nets), the outputs, errors, error
+// signals and slope sums are computed afterwards, vectorised across
+// patterns or parameters, on a second thread that follows the sweep chunk
+// by chunk. Vector lanes are plain IEEE float/double lanes without FMA, so
+// the vector width (SSE, AVX2 or AVX-512, chosen at run time) changes no
+// rounding.
+//
+// Fast mode gives bit-identity up (the sums reordered, with fused
+// multiply-adds; with the kernel also an approximate tanh and the output
+// step beside the recurrence, recurrence.h; without it the input units'
+// part of the hidden sums as one matrix product before the sweep).
 #include <Eigen/Dense>
 #include <atomic>
 #include <cstdint>

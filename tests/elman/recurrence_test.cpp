@@ -9,6 +9,7 @@
 #include <cstring>
 #include <thread>
 
+#include "lib/elman/batch_gradient.h"
 #include "lib/elman/bignet.h"
 #include "lib/elman/init.h"
 #include "lib/elman/progress.h"
@@ -130,6 +131,45 @@ TEST(Recurrence, FastTanhWithinOneMillionth) {
   float out = 0;
   fast_tanh(&nan, &out, 1);
   EXPECT_TRUE(std::isnan(out));
+}
+
+// One cycle's gradient from the kernel and from the generic sweep (what
+// CPUs without AVX-512 run): the same bits in exact mode, close in fast mode.
+struct Gradient {
+  float sse;
+  std::vector<float> g;
+  NetState state;
+};
+
+Gradient one_cycle(bool fast, bool portable, int patterns) {
+  NetState state;
+  const ElmanNetwork net = elman_net({16, 10, 12}, 0.3f, 4, state);
+  const PatternData data = random_patterns(patterns, 16, 12, 6);
+  BatchGradient engine(fast, portable);
+  std::vector<float> g(static_cast<size_t>(net.parameter_count()), 0.0f);
+  const float sse = engine.run(net, state, data, false, -1.0f, g);
+  return {sse, g, state};
+}
+
+TEST(Recurrence, KernelAndGenericSweepAgreeBitForBit) {
+  if (!recurrence_supported()) GTEST_SKIP() << "this CPU has no AVX-512: only the generic sweep runs here";
+  for (int patterns : {100, 700}) {
+    const Gradient kernel = one_cycle(false, false, patterns), generic = one_cycle(false, true, patterns);
+    EXPECT_EQ(std::memcmp(&kernel.sse, &generic.sse, sizeof kernel.sse), 0) << kernel.sse << " vs " << generic.sse;
+    EXPECT_EQ(kernel.g, generic.g);
+    EXPECT_EQ(kernel.state.act, generic.state.act);
+    EXPECT_EQ(kernel.state.out, generic.state.out);
+  }
+}
+
+TEST(Recurrence, FastKernelAndFastGenericSweepAgreeClosely) {
+  const Gradient exact = one_cycle(false, true, 700), kernel = one_cycle(true, false, 700),
+                 generic = one_cycle(true, true, 700);
+  for (const Gradient* fast : {&kernel, &generic}) {
+    EXPECT_NEAR(fast->sse, exact.sse, 1e-4 * exact.sse);
+    ASSERT_EQ(fast->g.size(), exact.g.size());
+    for (size_t i = 0; i < exact.g.size(); ++i) EXPECT_NEAR(fast->g[i], exact.g[i], 1e-3 * (1 + std::fabs(exact.g[i]))) << i;
+  }
 }
 
 TEST(Progress, WaiterSeesEveryValueItWaitsFor) {
