@@ -496,6 +496,20 @@ bool BatchGradient::build_recurrence(const ElmanNetwork& net, const std::vector<
       k.two_links |= 1u << m;
     }
   }
+  k.direct_contexts = true;
+  for (int m = 0; m < contexts; ++m)
+    k.direct_contexts = k.direct_contexts && k.from0[m] == m &&
+                        (!(k.two_links >> m & 1) || k.from1[m] == kRecurrenceLanes + m);
+  // Fast mode's folded terms: per context position, one per link of its context.
+  fast_terms_.clear();
+  for (int j = 0; fast_ && j < k.leading_contexts; ++j) {
+    const int m = -1 - k.source[j];
+    for (int link = 0; link < (k.two_links >> m & 1 ? 2 : 1); ++link) {
+      const int lane = link == 0 ? k.from0[m] : k.from1[m];
+      const bool from_h = lane < kRecurrenceLanes;
+      fast_terms_.push_back({j, m, link, from_h, from_h ? lane : lane - kRecurrenceLanes});
+    }
+  }
   // The other steps read the outputs of inputs, of the block and of contexts only.
   for (const Block& s : slope_blocks_)
     for (int src : s.sources)
@@ -620,6 +634,19 @@ void BatchGradient::load_weights(const ElmanNetwork& net) {
     for (size_t m = 0; m < small_contexts_.size(); ++m) {
       k.w0[m] = small_contexts_[m].w[0];
       k.w1[m] = small_contexts_[m].links == 2 ? small_contexts_[m].w[1] : 0.0f;
+    }
+    // Terms of a zero link (an Elman context's self-link, as BigNet
+    // leaves it) are left out: they are zero for every pattern.
+    k.weight_h.clear();
+    k.weight_c.clear();
+    k.from_h.clear();
+    k.from_c.clear();
+    for (const FastTerm& t : fast_terms_) {
+      const float w = t.link == 0 ? k.w0[t.context] : k.w1[t.context];
+      if (w == 0.0f) continue;
+      std::vector<float>& to = t.from_h ? k.weight_h : k.weight_c;
+      for (int r = 0; r < kRecurrenceLanes; ++r) to.push_back(k.weight[16 * t.position + r] * w);
+      (t.from_h ? k.from_h : k.from_c).push_back(t.lane);
     }
   }
 }

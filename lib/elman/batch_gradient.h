@@ -126,6 +126,15 @@ class BatchGradient {
   bool fused_ = false;  // fast mode on AVX-512: the other steps' sums with fused multiply-adds
   Recurrence recurrence_;
   std::vector<int> recurrence_weight_link_;  // recurrence_.weight's links
+  // Fast mode: the folded terms behind recurrence_.from_h/from_c, in order:
+  // context position, its context lane, which of the context's links, and
+  // the source: lane `lane` of the block (from_h) or of the contexts.
+  struct FastTerm {
+    int position, context, link;
+    bool from_h;
+    int lane;
+  };
+  std::vector<FastTerm> fast_terms_;
   std::vector<float> records_;      // record_stride_ per pattern
   int record_stride_ = 0;
   std::vector<float*> activation_rows_;  // the block's deriv_ rows

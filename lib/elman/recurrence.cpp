@@ -52,21 +52,22 @@ AVX512 __m512 tanh16_exact(__m512 x, __mmask16& redo) {
   return _mm512_or_ps(below, _mm512_and_ps(sign, x));  // tanh(|x|) >= 0: copysign is an or
 }
 
+// a0 + a1 z + a2 z² + a3 z³ + a4 z⁴ by Estrin's scheme (a shorter chain than Horner's).
+AVX512 __m512 estrin(__m512 z, __m512 z2, __m512 z4, float a0, float a1, float a2, float a3, float a4) {
+  const __m512 lo = _mm512_fmadd_ps(_mm512_set1_ps(a1), z, _mm512_set1_ps(a0));
+  const __m512 hi = _mm512_fmadd_ps(_mm512_set1_ps(a3), z, _mm512_set1_ps(a2));
+  return _mm512_fmadd_ps(z4, _mm512_set1_ps(a4), _mm512_fmadd_ps(z2, hi, lo));
+}
+
 // Fast mode: x P(x²) / Q(x²) on |x| <= 8 (a least-squares rational fit,
 // error under 6e-9 before rounding), ±tanh(8) beyond; NaN stays NaN.
 AVX512 __m512 tanh16_fast(__m512 x) {
   const __m512 c = _mm512_max_ps(_mm512_min_ps(x, _mm512_set1_ps(8.0f)), _mm512_set1_ps(-8.0f));
-  const __m512 z = _mm512_mul_ps(c, c);
-  __m512 p = _mm512_set1_ps(1.505592025119822e-08f);
-  p = _mm512_fmadd_ps(p, z, _mm512_set1_ps(2.176926768621708e-05f));
-  p = _mm512_fmadd_ps(p, z, _mm512_set1_ps(0.003563919615823043f));
-  p = _mm512_fmadd_ps(p, z, _mm512_set1_ps(0.13437992536757468f));
-  p = _mm512_fmadd_ps(p, z, _mm512_set1_ps(0.9999999698635057f));
-  __m512 q = _mm512_set1_ps(8.451345444778723e-07f);
-  q = _mm512_fmadd_ps(q, z, _mm512_set1_ps(0.00033987899265828543f));
-  q = _mm512_fmadd_ps(q, z, _mm512_set1_ps(0.026135117980001538f));
-  q = _mm512_fmadd_ps(q, z, _mm512_set1_ps(0.46771313235800466f));
-  q = _mm512_fmadd_ps(q, z, _mm512_set1_ps(1.0f));
+  const __m512 z = _mm512_mul_ps(c, c), z2 = _mm512_mul_ps(z, z), z4 = _mm512_mul_ps(z2, z2);
+  const __m512 p = estrin(z, z2, z4, 0.9999999698635057f, 0.13437992536757468f, 0.003563919615823043f, 2.176926768621708e-05f,
+                        1.505592025119822e-08f);
+  const __m512 q = estrin(z, z2, z4, 1.0f, 0.46771313235800466f, 0.026135117980001538f, 0.00033987899265828543f,
+                        8.451345444778723e-07f);
   const __m512 y = _mm512_div_ps(_mm512_mul_ps(c, p), q);
   return _mm512_mask_mov_ps(y, _mm512_cmp_ps_mask(x, x, _CMP_UNORD_Q), x);
 }
@@ -77,113 +78,163 @@ AVX512 __m512 broadcast_lane(__m512 v, int lane) { return _mm512_permutexvar_ps(
 
 // Fast mode's backward step for one pattern (see Recurrence); returns the
 // pattern's SSE.
-// sum over i < count of w[i] x[i] (w: 16 lanes per term) in four chains,
-// so that its latency does not exceed the recurrence's.
-AVX512 __m512 sum4(const float* w, const float* x, int count) {
-  __m512 a0 = _mm512_setzero_ps(), a1 = a0, a2 = a0, a3 = a0;
-  int i = 0;
-  for (; i + 4 <= count; i += 4) {
-    a0 = fused_term(w + 16 * i, _mm512_set1_ps(x[i]), a0);
-    a1 = fused_term(w + 16 * (i + 1), _mm512_set1_ps(x[i + 1]), a1);
-    a2 = fused_term(w + 16 * (i + 2), _mm512_set1_ps(x[i + 2]), a2);
-    a3 = fused_term(w + 16 * (i + 3), _mm512_set1_ps(x[i + 3]), a3);
+AVX512 __m512 lane_terms(const float* w, const int* lane, int count, __m512 x, __m512 a0) {
+  __m512 a1 = _mm512_setzero_ps(), a2 = a1, a3 = a1;
+  int t = 0;
+  for (; t + 4 <= count; t += 4) {
+    a0 = fused_term(w + 16 * t, broadcast_lane(x, lane[t]), a0);
+    a1 = fused_term(w + 16 * (t + 1), broadcast_lane(x, lane[t + 1]), a1);
+    a2 = fused_term(w + 16 * (t + 2), broadcast_lane(x, lane[t + 2]), a2);
+    a3 = fused_term(w + 16 * (t + 3), broadcast_lane(x, lane[t + 3]), a3);
   }
-  for (; i < count; ++i) a0 = fused_term(w + 16 * i, _mm512_set1_ps(x[i]), a0);
+  for (; t < count; ++t) a0 = fused_term(w + 16 * t, broadcast_lane(x, lane[t]), a0);
   return _mm512_add_ps(_mm512_add_ps(a0, a1), _mm512_add_ps(a2, a3));
 }
 
-// The lanes are broadcast from the record, where they were just stored: a
-// load each, which leaves the shuffle unit to the recurrence.
-AVX512 __m512 output_step(const Recurrence& r, const float* target, __mmask16 outputs, float* rec, int deltas) {
-  const __m512 o = _mm512_add_ps(_mm512_loadu_ps(r.out_bias), sum4(r.out_weight.data(), rec, r.hidden));
+// 0, 1, ..., 15: every lane in order.
+inline const int* lane_index() {
+  static const int lanes[kRecurrenceLanes] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15};
+  return lanes;
+}
+
+// Fast mode's output step for one pattern (see Recurrence): stores the
+// outputs' error signals in the record, returns the outputs. The block's
+// lanes come from the register, not from the record just stored: loading
+// single floats of a fresh vector store stalls.
+AVX512 __m512 output_step(const Recurrence& r, __m512 h, const float* target, __mmask16 outputs, float* rec,
+                          int deltas) {
+  const __m512 o = lane_terms(r.out_weight.data(), lane_index(), r.hidden, h, _mm512_loadu_ps(r.out_bias));
   _mm512_storeu_ps(rec + deltas + kRecurrenceLanes, _mm512_sub_ps(_mm512_maskz_loadu_ps(outputs, target), o));
   return o;
 }
 
-__attribute__((target("avx512f,avx512dq"))) void run(const Recurrence& r, RecurrenceData& data, int begin, int end) {
-  const __m512 zero = _mm512_setzero_ps(), one = _mm512_set1_ps(1.0f);
-  const __mmask16 bias_lane = static_cast<__mmask16>(1u << kBiasLane);
-  const int input_count = data.input_count;
-  const float* inputs = data.inputs;
-  float* record = data.record;
-  const int stride = record_stride(input_count, r.outputs_step), deltas = delta_lane(input_count);
-  const __mmask16 outputs = static_cast<__mmask16>((1u << r.outputs) - 1);
-  const __m512 bias = _mm512_loadu_ps(r.bias);
-  const __m512 w0 = _mm512_loadu_ps(r.w0), w1 = _mm512_loadu_ps(r.w1);
-  const __m512i from0 = _mm512_loadu_si512(r.from0), from1 = _mm512_loadu_si512(r.from1);
-  const __mmask16 two = static_cast<__mmask16>(r.two_links);
-  const __mmask16 units = static_cast<__mmask16>((1u << r.hidden) - 1);
+// The per-pattern values that stay fixed through a call.
+struct Constants {
+  __m512 zero, one, bias, w0, w1;
+  __m512i from0, from1;
+  __mmask16 two, units, outputs, bias_lane;
+  int stride, deltas;
+};
+
+AVX512 Constants constants(const Recurrence& r, int input_count) {
+  Constants k;
+  k.zero = _mm512_setzero_ps();
+  k.one = _mm512_set1_ps(1.0f);
+  k.bias = _mm512_loadu_ps(r.bias);
+  k.w0 = _mm512_loadu_ps(r.w0);
+  k.w1 = _mm512_loadu_ps(r.w1);
+  k.from0 = _mm512_loadu_si512(r.from0);
+  k.from1 = _mm512_loadu_si512(r.from1);
+  k.two = static_cast<__mmask16>(r.two_links);
+  k.units = static_cast<__mmask16>((1u << r.hidden) - 1);
+  k.outputs = static_cast<__mmask16>((1u << r.outputs) - 1);
+  k.bias_lane = static_cast<__mmask16>(1u << kBiasLane);
+  k.stride = record_stride(input_count, r.outputs_step);
+  k.deltas = delta_lane(input_count);
+  return k;
+}
+
+// The pattern's record: outputs, the contexts its sums read, its inputs.
+AVX512 void store_record(const Constants& k, float* rec, __m512 h, __m512 c, const float* in, int input_count) {
+  _mm512_storeu_ps(rec, _mm512_mask_mov_ps(h, k.bias_lane, k.one));
+  _mm512_storeu_ps(rec + kRecurrenceLanes, _mm512_mask_mov_ps(c, k.bias_lane, k.one));
+  for (int i = 0; i < input_count; i += 16) {
+    const __mmask16 m = static_cast<__mmask16>(input_count - i >= 16 ? 0xffff : (1u << (input_count - i)) - 1);
+    _mm512_mask_storeu_ps(rec + 2 * kRecurrenceLanes + i, m, _mm512_maskz_loadu_ps(m, in + i));
+  }
+}
+
+// The contexts after the pattern: (0 + w0 x0) + w1 x1, SNNS's arithmetic.
+AVX512 __m512 next_context(const Recurrence& r, const Constants& k, __m512 h, __m512 c) {
+  const __m512 x0 = r.direct_contexts ? h : _mm512_permutex2var_ps(h, k.from0, c);
+  const __m512 x1 = r.direct_contexts ? c : _mm512_permutex2var_ps(h, k.from1, c);
+  const __m512 first = _mm512_add_ps(k.zero, _mm512_mul_ps(k.w0, x0));
+  return _mm512_mask_add_ps(first, k.two, first, _mm512_mul_ps(k.w1, x1));
+}
+
+__attribute__((target("avx512f,avx512dq"))) void run_exact(const Recurrence& r, RecurrenceData& data, int begin,
+                                                            int end) {
+  const Constants k = constants(r, data.input_count);
   const int positions = static_cast<int>(r.source.size());
   const int* source = r.source.data();
   const float* weight = r.weight.data();
   __m512 c = _mm512_loadu_ps(data.context);
-  // The output step of pattern p - 1 comes first in pattern p: its inputs
-  // are ready, so it runs beside the recurrence instead of queueing behind it.
   for (int p = begin; p < end; ++p) {
+    const float* in = data.inputs + static_cast<size_t>(p) * data.input_count;
+    // One chain through the positions, as SNNS sums them.
+    __m512 s = k.zero;
+    for (int j = 0; j < positions; ++j) {
+      const int src = source[j];
+      const __m512 x = src >= 0 ? _mm512_set1_ps(in[src]) : broadcast_lane(c, -1 - src);
+      s = _mm512_add_ps(s, _mm512_mul_ps(_mm512_loadu_ps(weight + 16 * j), x));
+    }
+    const __m512 a = _mm512_add_ps(s, k.bias);
+    __mmask16 redo;
+    __m512 h = tanh16_exact(a, redo);
+    redo &= k.units;
+    if (redo) {
+      alignas(64) float av[16], hv[16];
+      _mm512_store_ps(av, a);
+      _mm512_store_ps(hv, h);
+      for (int i = 0; i < 16; ++i)
+        if (redo >> i & 1) hv[i] = static_cast<float>(std::tanh(static_cast<double>(av[i])));
+      h = _mm512_load_ps(hv);
+    }
+    store_record(k, data.record + static_cast<size_t>(p) * k.stride, h, c, in, data.input_count);
+    c = next_context(r, k, h, c);
+  }
+  _mm512_storeu_ps(data.context, c);
+}
+
+// Fast mode. From the second pattern of a call on, the contexts' part of the
+// sum comes straight from the previous pattern's outputs and contexts (the
+// context update folded into the weights), so the recurrence's chain is
+// tanh, one multiply-add per source lane and the sums' tree; the contexts
+// themselves are computed beside it, for the records.
+__attribute__((target("avx512f,avx512dq"))) void run_fast(const Recurrence& r, RecurrenceData& data, int begin,
+                                                           int end) {
+  const Constants k = constants(r, data.input_count);
+  const int positions = static_cast<int>(r.source.size()), contexts = r.leading_contexts;
+  const int* source = r.source.data();
+  const float* weight = r.weight.data();
+  const int h_terms = static_cast<int>(r.from_h.size()), c_terms = static_cast<int>(r.from_c.size());
+  __m512 c = _mm512_loadu_ps(data.context), h_prev = k.zero, c_prev = k.zero;
+  for (int p = begin; p < end; ++p) {
+    // The output step of pattern p - 1 first: its inputs are ready, so it
+    // runs beside the recurrence instead of queueing behind it.
     if (r.outputs_step && p > begin)
-      output_step(r, data.targets + static_cast<size_t>(p - 1) * r.outputs, outputs,
-                  record + static_cast<size_t>(p - 1) * stride, deltas);
+      output_step(r, h_prev, data.targets + static_cast<size_t>(p - 1) * r.outputs, k.outputs,
+                  data.record + static_cast<size_t>(p - 1) * k.stride, k.deltas);
+    const float* in = data.inputs + static_cast<size_t>(p) * data.input_count;
+    __m512 i0 = k.bias, i1 = k.zero, i2 = k.zero, i3 = k.zero;
+    int j = contexts;
+    for (; j + 4 <= positions; j += 4) {
+      i0 = fused_term(weight + 16 * j, _mm512_set1_ps(in[source[j]]), i0);
+      i1 = fused_term(weight + 16 * (j + 1), _mm512_set1_ps(in[source[j + 1]]), i1);
+      i2 = fused_term(weight + 16 * (j + 2), _mm512_set1_ps(in[source[j + 2]]), i2);
+      i3 = fused_term(weight + 16 * (j + 3), _mm512_set1_ps(in[source[j + 3]]), i3);
+    }
+    for (; j < positions; ++j) i0 = fused_term(weight + 16 * j, _mm512_set1_ps(in[source[j]]), i0);
+    __m512 rest = _mm512_add_ps(_mm512_add_ps(i0, i1), _mm512_add_ps(i2, i3));
     __m512 s;
-    const float* in = inputs + static_cast<size_t>(p) * input_count;
-    if (!r.fast) {
-      // One chain through the positions, as SNNS sums them.
-      s = zero;
-      for (int j = 0; j < positions; ++j) {
-        const int src = source[j];
-        const __m512 x = src >= 0 ? _mm512_set1_ps(in[src]) : broadcast_lane(c, -1 - src);
-        s = _mm512_add_ps(s, _mm512_mul_ps(_mm512_loadu_ps(weight + 16 * j), x));
-      }
+    if (p == begin) {
+      alignas(64) int lanes[kRecurrenceLanes];
+      for (int t = 0; t < contexts; ++t) lanes[t] = -1 - source[t];
+      s = lane_terms(weight, lanes, contexts, c, rest);
     } else {
-      // The inputs' part in four chains that do not wait for the previous
-      // pattern, the contexts' in two.
-      __m512 i0 = zero, i1 = zero, i2 = zero, i3 = zero, c0 = zero, c1 = zero;
-      int j = r.leading_contexts;
-      for (; j + 4 <= positions; j += 4) {
-        i0 = fused_term(weight + 16 * j, _mm512_set1_ps(in[source[j]]), i0);
-        i1 = fused_term(weight + 16 * (j + 1), _mm512_set1_ps(in[source[j + 1]]), i1);
-        i2 = fused_term(weight + 16 * (j + 2), _mm512_set1_ps(in[source[j + 2]]), i2);
-        i3 = fused_term(weight + 16 * (j + 3), _mm512_set1_ps(in[source[j + 3]]), i3);
-      }
-      for (; j < positions; ++j) i0 = fused_term(weight + 16 * j, _mm512_set1_ps(in[source[j]]), i0);
-      j = 0;
-      for (; j + 2 <= r.leading_contexts; j += 2) {
-        c0 = fused_term(weight + 16 * j, broadcast_lane(c, -1 - source[j]), c0);
-        c1 = fused_term(weight + 16 * (j + 1), broadcast_lane(c, -1 - source[j + 1]), c1);
-      }
-      if (j < r.leading_contexts) c0 = fused_term(weight + 16 * j, broadcast_lane(c, -1 - source[j]), c0);
-      s = _mm512_add_ps(_mm512_add_ps(_mm512_add_ps(i0, i1), _mm512_add_ps(i2, i3)), _mm512_add_ps(c0, c1));
+      rest = lane_terms(r.weight_c.data(), r.from_c.data(), c_terms, c_prev, rest);
+      s = lane_terms(r.weight_h.data(), r.from_h.data(), h_terms, h_prev, rest);
     }
-    const __m512 a = _mm512_add_ps(s, bias);
-    __m512 h;
-    if (!r.fast) {
-      __mmask16 redo;
-      h = tanh16_exact(a, redo);
-      redo &= units;
-      if (redo) {
-        alignas(64) float av[16], hv[16];
-        _mm512_store_ps(av, a);
-        _mm512_store_ps(hv, h);
-        for (int i = 0; i < 16; ++i)
-          if (redo >> i & 1) hv[i] = static_cast<float>(std::tanh(static_cast<double>(av[i])));
-        h = _mm512_load_ps(hv);
-      }
-    } else {
-      h = tanh16_fast(a);
-    }
-    float* rec = record + static_cast<size_t>(p) * stride;
-    _mm512_storeu_ps(rec, _mm512_mask_mov_ps(h, bias_lane, one));
-    _mm512_storeu_ps(rec + kRecurrenceLanes, _mm512_mask_mov_ps(c, bias_lane, one));
-    for (int i = 0; i < input_count; i += 16) {
-      const __mmask16 m = static_cast<__mmask16>(input_count - i >= 16 ? 0xffff : (1u << (input_count - i)) - 1);
-      _mm512_mask_storeu_ps(rec + 2 * kRecurrenceLanes + i, m, _mm512_maskz_loadu_ps(m, in + i));
-    }
-    const __m512 x0 = _mm512_permutex2var_ps(h, from0, c), x1 = _mm512_permutex2var_ps(h, from1, c);
-    const __m512 first = _mm512_add_ps(zero, _mm512_mul_ps(w0, x0));
-    c = _mm512_mask_add_ps(first, two, first, _mm512_mul_ps(w1, x1));
+    const __m512 h = tanh16_fast(s);
+    store_record(k, data.record + static_cast<size_t>(p) * k.stride, h, c, in, data.input_count);
+    c_prev = c;
+    c = next_context(r, k, h, c);
+    h_prev = h;
   }
   if (r.outputs_step && end > begin)
-    _mm512_storeu_ps(data.last_output, output_step(r, data.targets + static_cast<size_t>(end - 1) * r.outputs,
-                                                   outputs, record + static_cast<size_t>(end - 1) * stride, deltas));
+    _mm512_storeu_ps(data.last_output,
+                     output_step(r, h_prev, data.targets + static_cast<size_t>(end - 1) * r.outputs, k.outputs,
+                                 data.record + static_cast<size_t>(end - 1) * k.stride, k.deltas));
   _mm512_storeu_ps(data.context, c);
 }
 
@@ -208,7 +259,7 @@ __attribute__((target("avx512f,avx512dq"))) float hidden_deltas(const Recurrence
     const __m512 h = _mm512_loadu_ps(rec);
     const __m512 d = _mm512_loadu_ps(rec + deltas + kRecurrenceLanes);
     error += _mm512_reduce_add_ps(_mm512_mul_ps(d, d));
-    const __m512 acc = sum4(r.back_weight.data(), rec + deltas + kRecurrenceLanes, r.outputs);
+    const __m512 acc = lane_terms(r.back_weight.data(), lane_index(), r.outputs, d, _mm512_setzero_ps());
     _mm512_storeu_ps(rec + deltas, _mm512_mul_ps(_mm512_fnmadd_ps(h, h, _mm512_set1_ps(1.0f)), acc));  // tanh' = 1 - h²
   }
   return error;
@@ -239,7 +290,8 @@ bool recurrence_supported() {
 }
 
 void run_recurrence(const Recurrence& r, RecurrenceData& data, int begin, int end) {
-  run(r, data, begin, end);
+  if (r.fast) run_fast(r, data, begin, end);
+  else run_exact(r, data, begin, end);
 }
 
 }  // namespace elman

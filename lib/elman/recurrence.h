@@ -53,6 +53,14 @@ struct Recurrence {
   int from0[kRecurrenceLanes] = {}, from1[kRecurrenceLanes] = {};
   float w0[kRecurrenceLanes] = {}, w1[kRecurrenceLanes] = {};
   unsigned two_links = 0;
+  // Lane m's sources are lane m of the block and the context itself (as
+  // BigNet lays out Elman nets): no lane shuffles for the update.
+  bool direct_contexts = false;
+  // Fast mode: the contexts' part of the sum as terms of the previous
+  // pattern's block lanes (from_h) and contexts (from_c), the update's
+  // weights folded in: weight_* 16 lanes per term.
+  std::vector<int> from_h, from_c;
+  std::vector<float> weight_h, weight_c;
   // The output step (fast mode): output k = out_bias[k] + sum over block
   // lanes j of out_weight[j][k] h[j], its error signal d[k] = target - output;
   // hidden lane j's error: sum over k of back_weight[k][j] d[k].
