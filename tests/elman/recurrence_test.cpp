@@ -15,20 +15,14 @@
 #include "lib/elman/progress.h"
 #include "lib/elman/recurrence.h"
 #include "lib/elman/training.h"
+#include "random_patterns.h"
 
 namespace {
 
 using namespace elman;
 
 PatternData random_patterns(int count, int inputs, int outputs, long seed) {
-  Drand48 r(seed);
-  PatternData p;
-  p.inputs = inputs;
-  p.outputs = outputs;
-  p.count = count;
-  for (int i = 0; i < count * inputs; ++i) p.input.push_back(static_cast<float>(r.drand48() * 2 - 1));
-  for (int i = 0; i < count * outputs; ++i) p.target.push_back(static_cast<float>(r.drand48() * 2 - 1));
-  return p;
+  return elman_tests::random_patterns(count, inputs, outputs, seed, -1.0f);
 }
 
 struct Shape {
