@@ -178,7 +178,8 @@ inline __attribute__((always_inline)) void slope_rows(float* t, int stride, cons
                                                       const float* x, int x_stride, int begin, int end) {
   constexpr int W = sizeof(V) / sizeof(float);
   int j = 0;
-  for (; j + 2 * W <= stride; j += 2 * W) slope_tile<V, RB, 2>(t + j, stride, delta, delta_stride, x + j, x_stride, begin, end);
+  for (; j + 2 * W <= stride; j += 2 * W)
+    slope_tile<V, RB, 2>(t + j, stride, delta, delta_stride, x + j, x_stride, begin, end);
   if constexpr (W == 16) {
     // stride is a multiple of 8 only
     if (j + W <= stride) slope_tile<V, RB, 1>(t + j, stride, delta, delta_stride, x + j, x_stride, begin, end), j += W;
@@ -190,10 +191,12 @@ inline __attribute__((always_inline)) void slope_rows(float* t, int stride, cons
 
 // stride: a multiple of 8.
 template <typename V>
-inline __attribute__((always_inline)) void slope_block(float* t, int units, int stride, const float* const* delta, int delta_stride,
-                                                       const float* x, int x_stride, int begin, int end) {
+inline __attribute__((always_inline)) void slope_block(float* t, int units, int stride, const float* const* delta,
+                                                       int delta_stride, const float* x, int x_stride, int begin,
+                                                       int end) {
   int r = 0;
-  for (; r + 4 <= units; r += 4) slope_rows<V, 4>(t + r * stride, stride, delta + r, delta_stride, x, x_stride, begin, end);
+  for (; r + 4 <= units; r += 4)
+    slope_rows<V, 4>(t + r * stride, stride, delta + r, delta_stride, x, x_stride, begin, end);
   switch (units - r) {
     case 3: slope_rows<V, 3>(t + r * stride, stride, delta + r, delta_stride, x, x_stride, begin, end); break;
     case 2: slope_rows<V, 2>(t + r * stride, stride, delta + r, delta_stride, x, x_stride, begin, end); break;
@@ -202,14 +205,15 @@ inline __attribute__((always_inline)) void slope_block(float* t, int units, int 
   }
 }
 
-void slope_block_sse(float* t, int units, int stride, const float* const* delta, int delta_stride, const float* x, int x_stride, int begin,
-                     int end) {
+void slope_block_sse(float* t, int units, int stride, const float* const* delta, int delta_stride, const float* x,
+                     int x_stride, int begin, int end) {
   slope_block<Float4>(t, units, stride, delta, delta_stride, x, x_stride, begin, end);
 }
 
 // AVX2 only widens the lanes; chosen at run time where the CPU has it.
-__attribute__((target("avx2"))) void slope_block_avx2(float* t, int units, int stride, const float* const* delta, int delta_stride,
-                                                      const float* x, int x_stride, int begin, int end) {
+__attribute__((target("avx2"))) void slope_block_avx2(float* t, int units, int stride, const float* const* delta,
+                                                      int delta_stride, const float* x, int x_stride, int begin,
+                                                      int end) {
   slope_block<Float8>(t, units, stride, delta, delta_stride, x, x_stride, begin, end);
 }
 
@@ -257,15 +261,17 @@ void exact_weighted_rows(const float* const* rows, const float* w, int m, float*
   else weighted_rows_sse(rows, w, m, out, begin, end);
 }
 
-__attribute__((target("avx512f"))) void slope_block_avx512(float* t, int units, int stride, const float* const* delta, int delta_stride,
-                                                            const float* x, int x_stride, int begin, int end) {
+__attribute__((target("avx512f"))) void slope_block_avx512(float* t, int units, int stride, const float* const* delta,
+                                                           int delta_stride, const float* x, int x_stride, int begin,
+                                                           int end) {
   slope_block<Float16>(t, units, stride, delta, delta_stride, x, x_stride, begin, end);
 }
 
 // Fast mode: the same kernels with fused multiply-adds (one rounding per
 // term instead of two, half the operations).
 __attribute__((target("avx512f,fma"), optimize("fp-contract=fast"))) void fused_slopes(
-    float* t, int units, int stride, const float* const* delta, int delta_stride, const float* x, int x_stride, int begin, int end) {
+    float* t, int units, int stride, const float* const* delta, int delta_stride, const float* x, int x_stride,
+    int begin, int end) {
   slope_block<Float16>(t, units, stride, delta, delta_stride, x, x_stride, begin, end);
 }
 
@@ -274,7 +280,8 @@ __attribute__((target("avx512f,fma"), optimize("fp-contract=fast"))) void fused_
   weighted_rows<Float16>(rows, w, m, out, begin, end);
 }
 
-void exact_slopes(float* t, int units, int stride, const float* const* delta, int delta_stride, const float* x, int x_stride, int begin, int end) {
+void exact_slopes(float* t, int units, int stride, const float* const* delta, int delta_stride, const float* x,
+                  int x_stride, int begin, int end) {
   static const bool avx512 = __builtin_cpu_supports("avx512f"), avx2 = __builtin_cpu_supports("avx2");
   if (avx512) slope_block_avx512(t, units, stride, delta, delta_stride, x, x_stride, begin, end);
   else if (avx2) slope_block_avx2(t, units, stride, delta, delta_stride, x, x_stride, begin, end);
@@ -371,7 +378,8 @@ void BatchGradient::build(const ElmanNetwork& net) {
   for (size_t i = 0; i < trained_.size(); ++i) trained_index_[trained_[i]] = static_cast<int>(i);
   identity_contexts_ = true;
   for (int c : net.contexts)
-    identity_contexts_ = identity_contexts_ && net.act_func[c] == ActFunc::Identity && net.out_func[c] == OutFunc::Identity;
+    identity_contexts_ =
+        identity_contexts_ && net.act_func[c] == ActFunc::Identity && net.out_func[c] == OutFunc::Identity;
   std::vector<int> input_index(net.unit_count, -1);
   for (size_t k = 0; k < net.inputs.size(); ++k) input_index[net.inputs[k]] = static_cast<int>(k);
   // A hidden block whose units and sources are those of a slope block sums
@@ -761,7 +769,8 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
       float* outw = state.out.data();
       for (int c : net.contexts) {
         float sum = 0.0f;
-        for (int l = net.link_begin[c]; l < net.link_begin[c + 1]; ++l) sum = sum + net.weight[l] * outw[net.link_src[l]];
+        for (int l = net.link_begin[c]; l < net.link_begin[c + 1]; ++l)
+          sum = sum + net.weight[l] * outw[net.link_src[l]];
         act[c] = outw[c] = sum;
       }
     } else {
@@ -1023,7 +1032,8 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
     for (int u : b.units) {
       const size_t at = tiles_.size();
       tiles_.resize(at + b.stride, 0.0f);
-      for (size_t j = 0; j < b.sources.size(); ++j) tiles_[at + b.column[j]] = g[net.unit_count + net.link_begin[u] + j];
+      for (size_t j = 0; j < b.sources.size(); ++j)
+        tiles_[at + b.column[j]] = g[net.unit_count + net.link_begin[u] + j];
       tiles_[at + b.bias_column] = g[u];
     }
   error_ = 0.0f;

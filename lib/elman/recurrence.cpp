@@ -44,8 +44,10 @@ AVX512 __m512 tanh16_exact(__m512 x, __mmask16& redo) {
   const __m512d t_lo = tanh_abs(_mm512_cvtps_pd(_mm512_castps512_ps256(ax)));
   const __m512d t_hi = tanh_abs(_mm512_cvtps_pd(_mm512_extractf32x8_ps(ax, 1)));
   const __m512d below_f = _mm512_set1_pd(1.0 - kMargin), above_f = _mm512_set1_pd(1.0 + kMargin);
-  const __m512 below = join(_mm512_cvtpd_ps(_mm512_mul_pd(t_lo, below_f)), _mm512_cvtpd_ps(_mm512_mul_pd(t_hi, below_f)));
-  const __m512 above = join(_mm512_cvtpd_ps(_mm512_mul_pd(t_lo, above_f)), _mm512_cvtpd_ps(_mm512_mul_pd(t_hi, above_f)));
+  const __m512 below =
+      join(_mm512_cvtpd_ps(_mm512_mul_pd(t_lo, below_f)), _mm512_cvtpd_ps(_mm512_mul_pd(t_hi, below_f)));
+  const __m512 above =
+      join(_mm512_cvtpd_ps(_mm512_mul_pd(t_lo, above_f)), _mm512_cvtpd_ps(_mm512_mul_pd(t_hi, above_f)));
   // Rounding is monotonic: where both ends round alike, so does the exact tanh.
   const __mmask16 ok = _mm512_cmp_ps_mask(below, above, _CMP_EQ_OQ);
   redo = static_cast<__mmask16>(~ok);
@@ -64,20 +66,22 @@ AVX512 __m512 estrin(__m512 z, __m512 z2, __m512 z4, float a0, float a1, float a
 AVX512 __m512 tanh16_fast(__m512 x) {
   const __m512 c = _mm512_max_ps(_mm512_min_ps(x, _mm512_set1_ps(8.0f)), _mm512_set1_ps(-8.0f));
   const __m512 z = _mm512_mul_ps(c, c), z2 = _mm512_mul_ps(z, z), z4 = _mm512_mul_ps(z2, z2);
-  const __m512 p = estrin(z, z2, z4, 0.9999999698635057f, 0.13437992536757468f, 0.003563919615823043f, 2.176926768621708e-05f,
-                        1.505592025119822e-08f);
+  const __m512 p = estrin(z, z2, z4, 0.9999999698635057f, 0.13437992536757468f, 0.003563919615823043f,
+                          2.176926768621708e-05f, 1.505592025119822e-08f);
   const __m512 q = estrin(z, z2, z4, 1.0f, 0.46771313235800466f, 0.026135117980001538f, 0.00033987899265828543f,
-                        8.451345444778723e-07f);
+                          8.451345444778723e-07f);
   const __m512 y = _mm512_div_ps(_mm512_mul_ps(c, p), q);
   return _mm512_mask_mov_ps(y, _mm512_cmp_ps_mask(x, x, _CMP_UNORD_Q), x);
 }
 
-AVX512 __m512 fused_term(const float* w, __m512 x, __m512 sum) { return _mm512_fmadd_ps(_mm512_loadu_ps(w), x, sum); }
+AVX512 __m512 fused_term(const float* w, __m512 x, __m512 sum) {
+  return _mm512_fmadd_ps(_mm512_loadu_ps(w), x, sum);
+}
 
 AVX512 __m512 broadcast_lane(__m512 v, int lane) { return _mm512_permutexvar_ps(_mm512_set1_epi32(lane), v); }
 
-// Fast mode's backward step for one pattern (see Recurrence); returns the
-// pattern's SSE.
+// a0 + the sum over terms t < count of w[t] (16 lanes each) times lane
+// lane[t] of x, in four chains of fused multiply-adds (fast mode).
 AVX512 __m512 lane_terms(const float* w, const int* lane, int count, __m512 x, __m512 a0) {
   __m512 a1 = _mm512_setzero_ps(), a2 = a1, a3 = a1;
   int t = 0;
@@ -250,8 +254,8 @@ __attribute__((target("avx512f"))) void transpose(const float* records, int stri
   }
 }
 
-__attribute__((target("avx512f,avx512dq"))) float hidden_deltas(const Recurrence& r, float* records, int input_count,
-                                                        int begin, int end) {
+__attribute__((target("avx512f,avx512dq"))) float hidden_deltas(const Recurrence& r, float* records,
+                                                                 int input_count, int begin, int end) {
   const int stride = record_stride(input_count, true), deltas = delta_lane(input_count);
   float error = 0.0f;
   for (int p = begin; p < end; ++p) {
@@ -260,7 +264,8 @@ __attribute__((target("avx512f,avx512dq"))) float hidden_deltas(const Recurrence
     const __m512 d = _mm512_loadu_ps(rec + deltas + kRecurrenceLanes);
     error += _mm512_reduce_add_ps(_mm512_mul_ps(d, d));
     const __m512 acc = lane_terms(r.back_weight.data(), lane_index(), r.outputs, d, _mm512_setzero_ps());
-    _mm512_storeu_ps(rec + deltas, _mm512_mul_ps(_mm512_fnmadd_ps(h, h, _mm512_set1_ps(1.0f)), acc));  // tanh' = 1 - h²
+    const __m512 slope = _mm512_fnmadd_ps(h, h, _mm512_set1_ps(1.0f));  // tanh' = 1 - h²
+    _mm512_storeu_ps(rec + deltas, _mm512_mul_ps(slope, acc));
   }
   return error;
 }

@@ -12,7 +12,8 @@
 // IEEE lanes, no FMA) and tanh is tanh_exact's arithmetic, so every value
 // is bit for bit that of the per-pattern loop. Fast: the sums run in
 // several chains with fused multiply-adds, the input units' part apart from
-// the contexts' (so it does not wait for the previous pattern), and tanh is
+// the contexts' (so it does not wait for the previous pattern), the context
+// update is folded into the weights, zero links are left out, and tanh is
 // a rational approximation (absolute error under 1e-6). Fast mode can also
 // take the output step (outputs Act_IdentityPlusBias summing from the block
 // only, no error tolerance): the outputs and their error signals;

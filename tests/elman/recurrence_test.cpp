@@ -162,7 +162,8 @@ TEST(Recurrence, FastKernelAndFastGenericSweepAgreeClosely) {
   for (const Gradient* fast : {&kernel, &generic}) {
     EXPECT_NEAR(fast->sse, exact.sse, 1e-4 * exact.sse);
     ASSERT_EQ(fast->g.size(), exact.g.size());
-    for (size_t i = 0; i < exact.g.size(); ++i) EXPECT_NEAR(fast->g[i], exact.g[i], 1e-3 * (1 + std::fabs(exact.g[i]))) << i;
+    for (size_t i = 0; i < exact.g.size(); ++i)
+      EXPECT_NEAR(fast->g[i], exact.g[i], 1e-3 * (1 + std::fabs(exact.g[i]))) << i;
   }
 }
 
