@@ -5,7 +5,12 @@
 #include <cstring>
 #include <immintrin.h>
 
+#include "lib/elman/exact_tanh_avx512.h"
 #include "lib/elman/tanh_table.h"
+
+// GCC 12's AVX-512 intrinsics take an undefined vector as the unused merge
+// source, and warn about it once inlined under a target attribute.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 
 namespace elman {
 namespace {
@@ -83,14 +88,36 @@ __attribute__((target("avx2"))) int group_avx2(const float* x, float* y, int cou
   return ~_mm_movemask_ps(done) & _mm_movemask_ps(_mm_castsi128_ps(lanes));
 }
 
+// Sixteen lanes at a time; x may be y.
+__attribute__((target("avx512f,avx512dq"))) void exact_avx512(const float* x, float* y, int n) {
+  for (int begin = 0; begin < n; begin += 16) {
+    const __mmask16 lanes = static_cast<__mmask16>(n - begin >= 16 ? 0xffff : (1u << (n - begin)) - 1);
+    alignas(64) float in[16];
+    const __m512 xv = _mm512_maskz_loadu_ps(lanes, x + begin);
+    _mm512_store_ps(in, xv);
+    __mmask16 redo;
+    alignas(64) float out[16];
+    _mm512_store_ps(out, tanh16_exact(xv, redo));
+    redo &= lanes;
+    for (int i = 0; redo; ++i, redo >>= 1)
+      if (redo & 1) out[i] = static_cast<float>(std::tanh(static_cast<double>(in[i])));
+    _mm512_mask_storeu_ps(y + begin, lanes, _mm512_load_ps(out));
+  }
+}
+
 }  // namespace
 
 void tanh_exact(const float* x, float* y, int n) {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (!avx2) {
-    tanh_exact_portable(x, y, n);
-    return;
-  }
+  static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq"),
+                    avx2 = __builtin_cpu_supports("avx2");
+  if (avx512) exact_avx512(x, y, n);
+  else if (avx2) tanh_exact_avx2(x, y, n);
+  else tanh_exact_portable(x, y, n);
+}
+
+void tanh_exact_avx512(const float* x, float* y, int n) { exact_avx512(x, y, n); }
+
+void tanh_exact_avx2(const float* x, float* y, int n) {
   for (int begin = 0; begin < n; begin += kLanes) {
     const int redo = group_avx2(x + begin, y + begin, n - begin);
     if (redo)

@@ -10,9 +10,12 @@
 namespace elman {
 
 // y[i] = (float)std::tanh((double)x[i]) for i < n; x and y may be the same array.
-// Uses AVX2 where the CPU has it.
+// Uses AVX-512 or AVX2 where the CPU has them.
 void tanh_exact(const float* x, float* y, int n);
-// The same without AVX2 (what tanh_exact runs on other CPUs), for testing.
+// The same at one vector width each (what tanh_exact chooses from), for
+// testing; the first two only on CPUs with AVX-512F/DQ, respectively AVX2.
+void tanh_exact_avx512(const float* x, float* y, int n);
+void tanh_exact_avx2(const float* x, float* y, int n);
 void tanh_exact_portable(const float* x, float* y, int n);
 
 }  // namespace elman

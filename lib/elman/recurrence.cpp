@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "lib/elman/tanh_table.h"
+#include "lib/elman/exact_tanh_avx512.h"
 
 // GCC 12's AVX-512 intrinsics take an undefined vector as the unused merge
 // source, and warn about it once inlined under a target attribute.
@@ -15,44 +15,7 @@ namespace {
 
 using namespace tanh_grid;
 
-#define AVX512 __attribute__((target("avx512f,avx512dq"), always_inline)) inline
-
-// |x| ≥ 0 (NaN allowed) → tanh(|x|) in double, tanh_exact's arithmetic on 8 lanes.
-AVX512 __m512d tanh_abs(__m512d v) {
-  const __m512d a = _mm512_min_pd(v, _mm512_set1_pd(kLimit));  // NaN -> kLimit (caught by the caller)
-  const __m512d magic = _mm512_set1_pd(kRound);
-  const __m512d shifted = _mm512_add_pd(_mm512_mul_pd(a, _mm512_set1_pd(kGrid)), magic);
-  const __m512i k = _mm512_sub_epi64(_mm512_castpd_si512(shifted), _mm512_castpd_si512(magic));
-  const __m512d l = _mm512_sub_pd(a, _mm512_mul_pd(_mm512_sub_pd(shifted, magic), _mm512_set1_pd(1.0 / kGrid)));
-  const __m512d l2 = _mm512_mul_pd(l, l);
-  const __m512d l4 = _mm512_mul_pd(l2, l2);
-  const __m512d lo = _mm512_add_pd(_mm512_mul_pd(_mm512_set1_pd(kC5), l2), _mm512_set1_pd(kC3));
-  const __m512d hi = _mm512_add_pd(_mm512_mul_pd(_mm512_set1_pd(kC9), l2), _mm512_set1_pd(kC7));
-  const __m512d q = _mm512_add_pd(lo, _mm512_mul_pd(hi, l4));
-  const __m512d u = _mm512_add_pd(l, _mm512_mul_pd(l, _mm512_mul_pd(l2, q)));
-  const __m512d h = _mm512_i64gather_pd(k, table().data(), 8);
-  return _mm512_div_pd(_mm512_add_pd(h, u), _mm512_add_pd(_mm512_set1_pd(1.0), _mm512_mul_pd(h, u)));
-}
-
-AVX512 __m512 join(__m256 lo, __m256 hi) { return _mm512_insertf32x8(_mm512_castps256_ps512(lo), hi, 1); }
-
-// (float)tanh((double)x) on 16 lanes; `redo` gets the lanes that need libm
-// (near a float midpoint, or NaN), whose result lanes are not valid.
-AVX512 __m512 tanh16_exact(__m512 x, __mmask16& redo) {
-  const __m512 sign = _mm512_set1_ps(-0.0f);
-  const __m512 ax = _mm512_andnot_ps(sign, x);
-  const __m512d t_lo = tanh_abs(_mm512_cvtps_pd(_mm512_castps512_ps256(ax)));
-  const __m512d t_hi = tanh_abs(_mm512_cvtps_pd(_mm512_extractf32x8_ps(ax, 1)));
-  const __m512d below_f = _mm512_set1_pd(1.0 - kMargin), above_f = _mm512_set1_pd(1.0 + kMargin);
-  const __m512 below =
-      join(_mm512_cvtpd_ps(_mm512_mul_pd(t_lo, below_f)), _mm512_cvtpd_ps(_mm512_mul_pd(t_hi, below_f)));
-  const __m512 above =
-      join(_mm512_cvtpd_ps(_mm512_mul_pd(t_lo, above_f)), _mm512_cvtpd_ps(_mm512_mul_pd(t_hi, above_f)));
-  // Rounding is monotonic: where both ends round alike, so does the exact tanh.
-  const __mmask16 ok = _mm512_cmp_ps_mask(below, above, _CMP_EQ_OQ);
-  redo = static_cast<__mmask16>(~ok);
-  return _mm512_or_ps(below, _mm512_and_ps(sign, x));  // tanh(|x|) >= 0: copysign is an or
-}
+#define AVX512 ELMAN_AVX512_INLINE
 
 // a0 + a1 z + a2 z² + a3 z³ + a4 z⁴ by Estrin's scheme (a shorter chain than Horner's).
 AVX512 __m512 estrin(__m512 z, __m512 z2, __m512 z4, float a0, float a1, float a2, float a3, float a4) {

@@ -49,9 +49,20 @@ long mismatches(void (*f)(const float*, float*, int), const std::vector<float>& 
   return bad;
 }
 
-// Both versions (AVX2 where the CPU has it, and the portable one).
+using Tanh = void (*)(const float*, float*, int);
+
+// Every version this CPU can run: the dispatcher and each vector width.
+std::vector<Tanh> versions() {
+  std::vector<Tanh> v = {elman::tanh_exact, elman::tanh_exact_portable};
+  if (__builtin_cpu_supports("avx2")) v.push_back(elman::tanh_exact_avx2);
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq")) v.push_back(elman::tanh_exact_avx512);
+  return v;
+}
+
 long mismatches(const std::vector<float>& x) {
-  return mismatches(elman::tanh_exact, x) + mismatches(elman::tanh_exact_portable, x);
+  long bad = 0;
+  for (Tanh f : versions()) bad += mismatches(f, x);
+  return bad;
 }
 
 // Every float from `from` upwards, `count` of them, and their negatives.
@@ -99,7 +110,7 @@ TEST(ExactTanh, EveryFloatAroundTheBranchesAndSaturation) {
 TEST(ExactTanh, InPlace) {
   // Zero and NaN take the std::tanh path, among lanes that do not.
   const std::vector<float> x = {0.3f, 0.0f, -2.5f, std::numeric_limits<float>::quiet_NaN(), 7.0f, -0.0f, 1e-30f};
-  for (auto f : {elman::tanh_exact, elman::tanh_exact_portable}) {
+  for (Tanh f : versions()) {
     std::vector<float> y = x;
     f(y.data(), y.data(), static_cast<int>(y.size()));
     for (size_t i = 0; i < x.size(); ++i) {
@@ -117,7 +128,7 @@ TEST(ExactTanh, SpecialValues) {
                           std::numeric_limits<float>::min(), std::numeric_limits<float>::denorm_min(),
                           20.0f, -20.0f, 0.125f, -0.125f, 1.0f, -1.0f};
   EXPECT_EQ(mismatches(x), 0);
-  for (auto f : {elman::tanh_exact, elman::tanh_exact_portable}) {
+  for (Tanh f : versions()) {
     float y[2];
     const float z[2] = {0.0f, -0.0f};
     f(z, y, 2);
