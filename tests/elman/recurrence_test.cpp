@@ -4,6 +4,7 @@
 // the counters the two threads hand over with.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -43,8 +44,17 @@ ElmanNetwork elman_net(const Shape& s, float self_weight, long seed, NetState& s
 }
 
 // Batch engine (the kernel where the CPU has AVX-512) against the plain loop.
+// The same bits, except that a NaN matches any NaN (its payload depends on
+// which NaN operand an operation met first, which SNNS does not fix).
+bool same_values(const std::vector<float>& a, const std::vector<float>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (std::isnan(a[i]) ? !std::isnan(b[i]) : std::memcmp(&a[i], &b[i], sizeof(float)) != 0) return false;
+  return true;
+}
+
 void expect_same(const Shape& shape, const std::string& function, const std::vector<float>& params, int patterns,
-                 float self_weight = 0.3f) {
+                 float self_weight = 0.3f, bool diverges = false) {
   NetState state;
   ElmanNetwork net = elman_net(shape, self_weight, 21, state);
   PatternData data = random_patterns(patterns, shape.inputs, shape.outputs, 13);
@@ -52,16 +62,22 @@ void expect_same(const Shape& shape, const std::string& function, const std::vec
   NetState ref_state = state;
   Trainer batch(LearnSpec::from_snns(function, params));
   Trainer reference = Trainer::reference(LearnSpec::from_snns(function, params));
-  for (int cycle = 1; cycle <= 12; ++cycle) {
+  for (int cycle = 1; cycle <= (diverges ? 20 : 12); ++cycle) {
     const float a = batch.train_cycle(net, state, data);
     const float b = reference.train_cycle(ref_net, ref_state, data);
-    ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "cycle " << cycle << ": " << a << " vs " << b;
-    ASSERT_TRUE(std::isfinite(a)) << "cycle " << cycle << ": the case should train, not diverge";
+    ASSERT_TRUE(same_values({a}, {b})) << "cycle " << cycle << ": " << a << " vs " << b;
+    if (!diverges) {
+      ASSERT_TRUE(std::isfinite(a)) << "cycle " << cycle << ": the case should train, not diverge";
+    }
   }
-  EXPECT_EQ(net.weight, ref_net.weight);
-  EXPECT_EQ(net.bias, ref_net.bias);
-  EXPECT_EQ(state.act, ref_state.act);
-  EXPECT_EQ(state.out, ref_state.out);
+  EXPECT_TRUE(same_values(net.weight, ref_net.weight));
+  EXPECT_TRUE(same_values(net.bias, ref_net.bias));
+  EXPECT_TRUE(same_values(state.act, ref_state.act));
+  EXPECT_TRUE(same_values(state.out, ref_state.out));
+  if (diverges) {
+    EXPECT_TRUE(std::any_of(net.weight.begin(), net.weight.end(), [](float w) { return std::isnan(w); }))
+        << "the case should reach NaN weights";
+  }
 }
 
 const std::vector<float> kRprop = {0.01f, 1.0f, 0.0f, 0.0f};
@@ -75,6 +91,11 @@ TEST(Recurrence, FifteenHiddenUnits) { expect_same({4, 15, 16}, "JE_Rprop", kRpr
 TEST(Recurrence, SixteenHiddenUnitsFallBack) { expect_same({4, 16, 3}, "JE_Rprop", kRprop, 400); }
 TEST(Recurrence, QuickpropWithTolerance) {
   expect_same({6, 8, 4}, "JE_Quickprop", {0.002f, 1.75f, 0.0001f, 0.1f, 1.0f}, 600);
+}
+// Quickprop with too large a step: weights and sums overflow to inf and NaN,
+// which must go through the kernel (tanh of NaN included) as through SNNS.
+TEST(Recurrence, DivergingQuickprop) {
+  expect_same({6, 8, 4}, "JE_Quickprop", {0.05f, 1.75f, 0.0001f, 0.1f, 1.0f}, 600, 0.3f, true);
 }
 TEST(Recurrence, RpropWithWeightDecay) { expect_same({6, 8, 4}, "JE_Rprop", {0.05f, 10.0f, 3.0f, 1.0f}, 600); }
 
