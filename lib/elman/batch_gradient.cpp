@@ -13,6 +13,7 @@
 // GCC 12's AVX-512 intrinsics take an undefined vector as the unused merge
 // source, and warn about it once inlined under a target attribute.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 
 namespace elman {
 namespace {
@@ -782,8 +783,8 @@ void BatchGradient::sweep(const ElmanNetwork& net, NetState& state, const Patter
 void BatchGradient::finish(const ElmanNetwork& net, const PatternData& patterns, bool quickprop, float dmax,
                            int begin, int end) {
   if (backward_) {
-    // The kernel took the output step: the block's error signals, then the slope sums.
-    error_ += run_hidden_deltas(recurrence_, records_.data(), patterns.inputs, begin, end);
+    // The per-pattern backward step from the records, then the slope sums.
+    error_ += run_backward(recurrence_, recurrence_data_, begin, end, last_output_.data());
     float* tile = tiles_.data();
     for (size_t bi = 0; bi < slope_blocks_.size(); ++bi) {
       const Block& b = slope_blocks_[bi];
@@ -984,7 +985,7 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
   }
   if (use_recurrence_) {
     backward_ = backward_capable_ && !quickprop && dmax < 0.0f;
-    recurrence_.outputs_step = backward_;
+    recurrence_.backward = backward_;
     record_stride_ = record_stride(patterns.inputs, backward_);
     records_.resize(n * record_stride_);
     activation_rows_.clear();
@@ -1064,8 +1065,8 @@ float BatchGradient::run(const ElmanNetwork& net, NetState& state, const Pattern
   }
   for (size_t k = 0; k < net.outputs.size(); ++k) {
     const int o = net.outputs[k];
-    state.act[o] = backward_ ? recurrence_data_.last_output[k] : last_output_act_[k];
-    state.out[o] = backward_ ? recurrence_data_.last_output[k] : out_t_[o * n + n - 1];
+    state.act[o] = backward_ ? last_output_[k] : last_output_act_[k];
+    state.out[o] = backward_ ? last_output_[k] : out_t_[o * n + n - 1];
   }
   const float* tile = tiles_.data();
   for (const Block& b : slope_blocks_)

@@ -21,6 +21,7 @@
 // step beside the recurrence, recurrence.h; without it the input units'
 // part of the hidden sums as one matrix product before the sweep).
 #include <Eigen/Dense>
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <thread>
@@ -140,6 +141,7 @@ class BatchGradient {
   std::vector<float*> activation_rows_;  // the block's deriv_ rows
   std::vector<int> record_lane_;    // unit -> lane of the record holding its output, or -1
   RecurrenceData recurrence_data_;
+  std::array<float, kRecurrenceLanes> last_output_{};  // the backward step's outputs of the last pattern
   // Fast mode: the kernel can take the backward step (recurrence.h); it does
   // when the cycle has no error tolerance and is not Quickprop's.
   bool backward_capable_ = false, backward_ = false;

@@ -11,6 +11,7 @@
 // GCC 12's AVX-512 intrinsics take an undefined vector as the unused merge
 // source, and warn about it once inlined under a target attribute.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 
 namespace elman {
 namespace {

@@ -9,6 +9,7 @@
 // GCC 12's AVX-512 intrinsics take an undefined vector as the unused merge
 // source, and warn about it once inlined under a target attribute.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wuninitialized"
 
 namespace elman {
 namespace {
@@ -64,22 +65,11 @@ inline const int* lane_index() {
   return lanes;
 }
 
-// Fast mode's output step for one pattern (see Recurrence): stores the
-// outputs' error signals in the record, returns the outputs. The block's
-// lanes come from the register, not from the record just stored: loading
-// single floats of a fresh vector store stalls.
-AVX512 __m512 output_step(const Recurrence& r, __m512 h, const float* target, __mmask16 outputs, float* rec,
-                          int deltas) {
-  const __m512 o = lane_terms(r.out_weight.data(), lane_index(), r.hidden, h, _mm512_loadu_ps(r.out_bias));
-  _mm512_storeu_ps(rec + deltas + kRecurrenceLanes, _mm512_sub_ps(_mm512_maskz_loadu_ps(outputs, target), o));
-  return o;
-}
-
 // The per-pattern values that stay fixed through a call.
 struct Constants {
   __m512 zero, one, bias, w0, w1;
   __m512i from0, from1;
-  __mmask16 two, units, outputs, bias_lane;
+  __mmask16 two, units, bias_lane;
   int stride, deltas;
 };
 
@@ -94,9 +84,8 @@ AVX512 Constants constants(const Recurrence& r, int input_count) {
   k.from1 = _mm512_loadu_si512(r.from1);
   k.two = static_cast<__mmask16>(r.two_links);
   k.units = static_cast<__mmask16>((1u << r.hidden) - 1);
-  k.outputs = static_cast<__mmask16>((1u << r.outputs) - 1);
   k.bias_lane = static_cast<__mmask16>(1u << kBiasLane);
-  k.stride = record_stride(input_count, r.outputs_step);
+  k.stride = record_stride(input_count, r.backward);
   k.deltas = delta_lane(input_count);
   return k;
 }
@@ -167,11 +156,6 @@ __attribute__((target("avx512f,avx512dq"))) void run_fast(const Recurrence& r, R
   const int h_terms = static_cast<int>(r.from_h.size()), c_terms = static_cast<int>(r.from_c.size());
   __m512 c = _mm512_loadu_ps(data.context), h_prev = k.zero, c_prev = k.zero;
   for (int p = begin; p < end; ++p) {
-    // The output step of pattern p - 1 first: its inputs are ready, so it
-    // runs beside the recurrence instead of queueing behind it.
-    if (r.outputs_step && p > begin)
-      output_step(r, h_prev, data.targets + static_cast<size_t>(p - 1) * r.outputs, k.outputs,
-                  data.record + static_cast<size_t>(p - 1) * k.stride, k.deltas);
     const float* in = data.inputs + static_cast<size_t>(p) * data.input_count;
     __m512 i0 = k.bias, i1 = k.zero, i2 = k.zero, i3 = k.zero;
     int j = contexts;
@@ -198,10 +182,6 @@ __attribute__((target("avx512f,avx512dq"))) void run_fast(const Recurrence& r, R
     c = next_context(r, k, h, c);
     h_prev = h;
   }
-  if (r.outputs_step && end > begin)
-    _mm512_storeu_ps(data.last_output,
-                     output_step(r, h_prev, data.targets + static_cast<size_t>(end - 1) * r.outputs, k.outputs,
-                                 data.record + static_cast<size_t>(end - 1) * k.stride, k.deltas));
   _mm512_storeu_ps(data.context, c);
 }
 
@@ -217,20 +197,24 @@ __attribute__((target("avx512f"))) void transpose(const float* records, int stri
   }
 }
 
-__attribute__((target("avx512f,avx512dq"))) float hidden_deltas(const Recurrence& r, float* records,
-                                                                 int input_count, int begin, int end) {
-  const int stride = record_stride(input_count, true), deltas = delta_lane(input_count);
-  float error = 0.0f;
+__attribute__((target("avx512f,avx512dq"))) float backward(const Recurrence& r, const RecurrenceData& data,
+                                                            int begin, int end, float* last_output) {
+  const int stride = record_stride(data.input_count, true), deltas = delta_lane(data.input_count);
+  const __mmask16 outputs = static_cast<__mmask16>((1u << r.outputs) - 1);
+  __m512 squares = _mm512_setzero_ps();  // summed across lanes once, at the end
   for (int p = begin; p < end; ++p) {
-    float* rec = records + static_cast<size_t>(p) * stride;
+    float* rec = data.record + static_cast<size_t>(p) * stride;
     const __m512 h = _mm512_loadu_ps(rec);
-    const __m512 d = _mm512_loadu_ps(rec + deltas + kRecurrenceLanes);
-    error += _mm512_reduce_add_ps(_mm512_mul_ps(d, d));
+    const __m512 o = lane_terms(r.out_weight.data(), lane_index(), r.hidden, h, _mm512_loadu_ps(r.out_bias));
+    if (p == end - 1) _mm512_storeu_ps(last_output, o);
+    const __m512 d = _mm512_sub_ps(_mm512_maskz_loadu_ps(outputs, data.targets + static_cast<size_t>(p) * r.outputs), o);
+    _mm512_storeu_ps(rec + deltas + kRecurrenceLanes, d);
+    squares = _mm512_fmadd_ps(d, d, squares);
     const __m512 acc = lane_terms(r.back_weight.data(), lane_index(), r.outputs, d, _mm512_setzero_ps());
     const __m512 slope = _mm512_fnmadd_ps(h, h, _mm512_set1_ps(1.0f));  // tanh' = 1 - h²
     _mm512_storeu_ps(rec + deltas, _mm512_mul_ps(slope, acc));
   }
-  return error;
+  return _mm512_reduce_add_ps(squares);
 }
 
 __attribute__((target("avx512f,avx512dq"))) void fast_tanh_groups(const float* x, float* y, int n) {
@@ -244,8 +228,8 @@ __attribute__((target("avx512f,avx512dq"))) void fast_tanh_groups(const float* x
 
 void fast_tanh(const float* x, float* y, int n) { fast_tanh_groups(x, y, n); }
 
-float run_hidden_deltas(const Recurrence& r, float* records, int input_count, int begin, int end) {
-  return hidden_deltas(r, records, input_count, begin, end);
+float run_backward(const Recurrence& r, const RecurrenceData& data, int begin, int end, float* last_output) {
+  return backward(r, data, begin, end, last_output);
 }
 
 void transpose_lanes(const float* records, int stride, int lanes, float* const* rows, int begin, int end) {

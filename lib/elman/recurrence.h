@@ -14,11 +14,10 @@
 // several chains with fused multiply-adds, the input units' part apart from
 // the contexts' (so it does not wait for the previous pattern), the context
 // update is folded into the weights, zero links are left out, and tanh is
-// a rational approximation (absolute error under 1e-6). Fast mode can also
-// take the output step (outputs Act_IdentityPlusBias summing from the block
-// only, no error tolerance): the outputs and their error signals;
-// run_hidden_deltas then gives the block's and the error, and only the
-// slope sums remain.
+// a rational approximation (absolute error under 1e-6). For outputs
+// Act_IdentityPlusBias summing from the block only, with no error
+// tolerance, run_backward then takes fast mode's per-pattern backward step
+// from the records, and only the slope sums remain.
 #include <vector>
 
 namespace elman {
@@ -29,11 +28,11 @@ constexpr int kRecurrenceLanes = 16;
 // pattern's inputs. Lanes 15 and 31 hold 1, so a row of the record can
 // serve as a slope row with its bias column.
 constexpr int kBiasLane = kRecurrenceLanes - 1;
-// With the output step, the hidden units' and then the outputs' error
+// With the backward step, the hidden units' and then the outputs' error
 // signals (SNNS's delta) follow, 16 lanes each, from lane delta_lane.
 inline int delta_lane(int inputs) { return 2 * kRecurrenceLanes + (inputs + 15) / 16 * 16; }
-inline int record_stride(int inputs, bool outputs_step) {
-  return delta_lane(inputs) + (outputs_step ? 2 * kRecurrenceLanes : 0);
+inline int record_stride(int inputs, bool backward) {
+  return delta_lane(inputs) + (backward ? 2 * kRecurrenceLanes : 0);
 }
 
 struct Recurrence {
@@ -62,26 +61,24 @@ struct Recurrence {
   // weights folded in: weight_* 16 lanes per term.
   std::vector<int> from_h, from_c;
   std::vector<float> weight_h, weight_c;
-  // The output step (fast mode): output k = out_bias[k] + sum over block
+  // The backward step (fast mode): output k = out_bias[k] + sum over block
   // lanes j of out_weight[j][k] h[j], its error signal d[k] = target - output;
   // hidden lane j's error: sum over k of back_weight[k][j] d[k].
-  bool outputs_step = false;
+  bool backward = false;
   int outputs = 0;
   std::vector<float> out_weight, back_weight;
   float out_bias[kRecurrenceLanes] = {};
 };
 
-// One call's data. inputs, targets: pattern-major rows. context: the 16
+// A cycle's data. inputs, targets: pattern-major rows. context: the 16
 // context lanes, carried from call to call. record: record_stride() floats
-// per pattern. last_output: with the output step, the outputs of the
-// call's last pattern.
+// per pattern.
 struct RecurrenceData {
   const float* inputs = nullptr;
   int input_count = 0;
   const float* targets = nullptr;
   float* record = nullptr;
   float context[kRecurrenceLanes] = {};
-  float last_output[kRecurrenceLanes] = {};
 };
 
 // Whether this CPU can run it (AVX-512F and DQ).
@@ -90,10 +87,11 @@ bool recurrence_supported();
 // Patterns begin..end.
 void run_recurrence(const Recurrence& r, RecurrenceData& data, int begin, int end);
 
-// After the output step: the block's error signals of patterns begin..end,
-// (1 - h²) times the back-propagated error, into their record lanes.
-// Returns the patterns' SSE.
-float run_hidden_deltas(const Recurrence& r, float* records, int input_count, int begin, int end);
+// Fast mode's backward step for patterns begin..end, once they are
+// recorded: the outputs' error signals (target - output) and the block's
+// ((1 - h²) times the back-propagated error) into their record lanes.
+// Returns the patterns' SSE; last_output gets the outputs of pattern end - 1.
+float run_backward(const Recurrence& r, const RecurrenceData& data, int begin, int end, float* last_output);
 
 // Fast mode's tanh, y[i] for x[i], i < n (what the kernel applies).
 void fast_tanh(const float* x, float* y, int n);
