@@ -383,8 +383,6 @@ void BatchGradient::build(const ElmanNetwork& net) {
         identity_contexts_ && net.act_func[c] == ActFunc::Identity && net.out_func[c] == OutFunc::Identity;
   std::vector<int> input_index(net.unit_count, -1);
   for (size_t k = 0; k < net.inputs.size(); ++k) input_index[net.inputs[k]] = static_cast<int>(k);
-  // A hidden block whose units and sources are those of a slope block sums
-  // from that block's rows (first in both lists: hidden units come first).
   small_contexts_.clear();
   if (identity_contexts_) {
     bool small = true;
@@ -430,6 +428,8 @@ void BatchGradient::build(const ElmanNetwork& net) {
   fused_ = fast_ && use_recurrence_;
   // Fast mode's kernel takes the input part out by itself; elsewhere it is one matrix product.
   if (fast_ && !use_recurrence_) split_inputs(net);
+  // A hidden block whose units and sources are those of a slope block sums
+  // from that block's rows (first in both lists: hidden units come first).
   inputs_in_state_ = false;
   for (size_t i = 0; i < hidden_blocks_.size(); ++i) {
     Block& b = hidden_blocks_[i];
@@ -567,8 +567,6 @@ bool BatchGradient::build_recurrence(const ElmanNetwork& net, const std::vector<
   return true;
 }
 
-// Lays chunk begin..end of the kernel's records out as the other steps read
-// them: the block's activations in deriv_, every slope row's sources.
 // The block's activations, from chunk begin..end of the kernel's records
 // into their deriv_ rows (as the sweep leaves them).
 void BatchGradient::unpack_records(int begin, int end) {

@@ -16,10 +16,12 @@
 // the vector width (SSE, AVX2 or AVX-512, chosen at run time) changes no
 // rounding.
 //
-// Fast mode gives bit-identity up (the sums reordered, with fused
-// multiply-adds; with the kernel also an approximate tanh and the output
-// step beside the recurrence, recurrence.h; without it the input units'
-// part of the hidden sums as one matrix product before the sweep).
+// Fast mode gives bit-identity up: the sums reordered, with fused
+// multiply-adds; with the kernel also an approximate tanh, the context
+// update folded into the weights, and (outputs Act_IdentityPlusBias, no
+// tolerance) the second thread's per-pattern steps as run_backward
+// (recurrence.h); without the kernel, the input units' part of the hidden
+// sums as one matrix product before the sweep.
 #include <Eigen/Dense>
 #include <array>
 #include <atomic>
@@ -142,8 +144,9 @@ class BatchGradient {
   std::vector<int> record_lane_;    // unit -> lane of the record holding its output, or -1
   RecurrenceData recurrence_data_;
   std::array<float, kRecurrenceLanes> last_output_{};  // the backward step's outputs of the last pattern
-  // Fast mode: the kernel can take the backward step (recurrence.h); it does
-  // when the cycle has no error tolerance and is not Quickprop's.
+  // Fast mode: the second thread can take run_backward's step from the
+  // records (recurrence.h); it does when the cycle has no error tolerance
+  // and is not Quickprop's.
   bool backward_capable_ = false, backward_ = false;
   std::vector<int> out_weight_link_, back_weight_link_;  // recurrence_'s backward weights' links
   std::vector<Block> hidden_blocks_;  // in an order that respects dependencies
