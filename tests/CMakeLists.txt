@@ -51,3 +51,16 @@ add_suite(control_sim sim LIBS control TOOLS ode-runner ode-teacher elman-net el
 # pipeline: samples/paper.sh --reduced end to end, and its pictures.
 add_suite(pipeline pipeline WHOLE TOOLS ode-teacher elman-net elman-train elman-test ode-runner)
 add_suite(viewer sim WHOLE TOOLS ode-runner)
+
+# portable: the training suites once more on valgrind's CPU, which reports
+# no AVX-512, so the AVX2/SSE paths that CPUs without it run are tested on
+# this one too.
+find_program(VALGRIND valgrind)
+if(VALGRIND AND TARGET elman_tests)
+  add_test(NAME elman_without_avx512
+           COMMAND ${VALGRIND} --tool=none -q $<TARGET_FILE:elman_tests> --gtest_filter=Recurrence*:BatchEngine*:Reference*)
+  add_test(NAME elman_interop_without_avx512
+           COMMAND ${VALGRIND} --tool=none -q --trace-children=yes $<TARGET_FILE:elman_interop_tests>
+                   --gtest_filter=*GoldenTrain*)
+  set_tests_properties(elman_without_avx512 elman_interop_without_avx512 PROPERTIES LABELS portable)
+endif()
