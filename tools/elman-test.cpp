@@ -1,5 +1,5 @@
 // elman-test: SNNS's testNet() and saveResult() for an Elman/Jordan net.
-#include <cstdio>
+#include <iostream>
 #include <optional>
 
 #include "formats/number_text.h"
@@ -47,8 +47,8 @@ void run(const po::variables_map& vm) {
   }
   // The errors go to stderr when the result file takes stdout.
   const bool res_on_stdout = vm.count("res") && vm["res"].as<std::string>() == "-";
-  std::fprintf(res_on_stdout ? stderr : stdout, "%s %s %s\n", snns::printf_text("%g", e.sse).c_str(),
-               snns::printf_text("%g", e.mse).c_str(), snns::printf_text("%g", e.ssepu).c_str());
+  (res_on_stdout ? std::cerr : std::cout) << snns::printf_text("%g", e.sse) << ' ' << snns::printf_text("%g", e.mse)
+                                          << ' ' << snns::printf_text("%g", e.ssepu) << '\n';
 }
 
 }  // namespace

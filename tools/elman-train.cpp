@@ -13,6 +13,7 @@
 #include "formats/number_text.h"
 #include "formats/result_file.h"
 #include "formats/timestamp.h"
+#include "lib/cli/interrupt.h"
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
 #include "lib/elman/files.h"
@@ -41,6 +42,14 @@ std::string result_text(const ElmanNetwork& net, const NetState& state, const Pa
 }
 
 std::string g9(double v) { return snns::printf_text("%.9g", v); }
+
+std::string stopped_message(int signal_number, int cycle, int cycles, const std::vector<std::string>& kept) {
+  std::string message = std::string(signal_number == SIGINT ? "interrupted" : "terminated") + " after cycle " +
+                        std::to_string(cycle) + " of " + std::to_string(cycles) + "; kept ";
+  if (kept.empty()) message += "no files";
+  for (std::size_t i = 0; i < kept.size(); ++i) message += (i ? ", " : "") + kept[i];
+  return message + "; wrote nothing else";
+}
 
 void run(const po::variables_map& vm) {
   const std::string learn_name = vm["learn-func"].as<std::string>();
@@ -105,7 +114,11 @@ void run(const po::variables_map& vm) {
     Drand48 random(seed);
     je_weights(net, state, *init, random);
     trainer.network_initialised();
-    if (vm.count("init-net")) cli::write_output(vm["init-net"].as<std::string>(), net_text(loaded, net, state));
+  }
+  std::vector<std::string> kept;  // files written before the end, named if training is interrupted
+  if (init && vm.count("init-net")) {
+    kept.push_back(vm["init-net"].as<std::string>());
+    cli::write_output(kept.back(), net_text(loaded, net, state));
   }
 
   std::string log = std::string("cycle\tSSE\tMSE\tSSEPU") + (has_test ? "\ttest_SSE\ttest_MSE\ttest_SSEPU" : "") + "\n";
@@ -118,42 +131,54 @@ void run(const po::variables_map& vm) {
   bool progress_shown = false;
   Errors last{};
   std::string final_net;
-  std::string train_res;
-  for (int cycle = 1; cycle <= cycles; ++cycle) {
-    last = Errors::of(trainer.train_cycle(net, state, train), train.count, outputs);
-    log += std::to_string(cycle) + "\t" + g9(last.sse) + "\t" + g9(last.mse) + "\t" + g9(last.ssepu);
-    if (save_every > 0 && cycle % save_every == 0)
-      cli::write_output(checkpoint_name(vm["save-pattern"].as<std::string>(), cycle), net_text(loaded, net, state));
-    const bool last_cycle = cycle == cycles;
-    std::string snapshot;
-    if (last_cycle || keep == "best") snapshot = net_text(loaded, net, state);
-    if (last_cycle) {
-      final_net = snapshot;
-      // saveResult continues from the state the last cycle left (ELMAN.md §8).
-      if (vm.count("res")) train_res = result_text(net, state, train);
-    }
-    if (has_test && (cycle % test_interval == 0 || last_cycle)) {
-      Errors t = Errors::of(trainer.test(net, state, test), test.count, outputs);
-      log += "\t" + g9(t.sse) + "\t" + g9(t.mse) + "\t" + g9(t.ssepu);
-      if (t.sse < best_sse) {
-        best_sse = t.sse;
-        best_net = snapshot;
+  std::string train_res, test_res;
+  // An interrupt stops training after the current cycle; the final outputs
+  // are then not written, since they would describe an unfinished run.
+  // Once training is over, an interrupt ends the tool at once again.
+  {
+    cli::StopOnInterrupt interrupt;
+    for (int cycle = 1; cycle <= cycles; ++cycle) {
+      last = Errors::of(trainer.train_cycle(net, state, train), train.count, outputs);
+      log += std::to_string(cycle) + "\t" + g9(last.sse) + "\t" + g9(last.mse) + "\t" + g9(last.ssepu);
+      if (save_every > 0 && cycle % save_every == 0) {
+        kept.push_back(checkpoint_name(vm["save-pattern"].as<std::string>(), cycle));
+        cli::write_output(kept.back(), net_text(loaded, net, state));
       }
-      if (last_cycle && vm.count("test-res"))
-        cli::write_output(vm["test-res"].as<std::string>(), result_text(net, state, test));
-    } else if (has_test) {
-      log += "\t\t\t";
-    }
-    log += "\n";
-    const auto now = std::chrono::steady_clock::now();
-    if (progress && now - started > std::chrono::seconds(2) && now - last_progress > std::chrono::milliseconds(200)) {
-      last_progress = now;
-      progress_shown = true;
-      std::fprintf(stderr, "\rcycle %d/%d  SSE %g   ", cycle, cycles, last.sse);
+      const bool last_cycle = cycle == cycles;
+      std::string snapshot;
+      if (last_cycle || keep == "best") snapshot = net_text(loaded, net, state);
+      if (last_cycle) {
+        final_net = snapshot;
+        // saveResult continues from the state the last cycle left (ELMAN.md §8).
+        if (vm.count("res")) train_res = result_text(net, state, train);
+      }
+      if (has_test && (cycle % test_interval == 0 || last_cycle)) {
+        Errors t = Errors::of(trainer.test(net, state, test), test.count, outputs);
+        log += "\t" + g9(t.sse) + "\t" + g9(t.mse) + "\t" + g9(t.ssepu);
+        if (t.sse < best_sse) {
+          best_sse = t.sse;
+          best_net = snapshot;
+        }
+        if (last_cycle && vm.count("test-res")) test_res = result_text(net, state, test);
+      } else if (has_test) {
+        log += "\t\t\t";
+      }
+      log += "\n";
+      const auto now = std::chrono::steady_clock::now();
+      if (progress && now - started > std::chrono::seconds(2) && now - last_progress > std::chrono::milliseconds(200)) {
+        last_progress = now;
+        progress_shown = true;
+        std::fprintf(stderr, "\rcycle %d/%d  SSE %g   ", cycle, cycles, last.sse);
+      }
+      if (interrupt.requested()) {
+        if (progress_shown) std::fprintf(stderr, "\r%60s\r", "");
+        throw cli::Interrupted(interrupt.signal_number(), stopped_message(interrupt.signal_number(), cycle, cycles, kept));
+      }
     }
   }
   if (progress_shown) std::fprintf(stderr, "\r%60s\r", "");
   if (cycles == 0) final_net = net_text(loaded, net, state);
+  if (!test_res.empty()) cli::write_output(vm["test-res"].as<std::string>(), test_res);
   if (vm.count("res")) {
     if (cycles == 0) train_res = result_text(net, state, train);
     cli::write_output(vm["res"].as<std::string>(), train_res);
@@ -204,6 +229,9 @@ int main(int argc, char** argv) {
       "errors and weights differ in the last bits and trajectories drift apart slowly (final errors stay\n"
       "close: on the paper's workload, 1000 cycles, within 0.1%). It applies to JE_Rprop and JE_Quickprop on\n"
       "Elman nets; JE_BP, JE_BP_Momentum (online) and Jordan nets always run exact.\n"
-      "The exact mode is bit-identical to SNNS and already runs batched over a second thread.\n"};
+      "The exact mode is bit-identical to SNNS and already runs batched over a second thread.\n"
+      "SIGINT or SIGTERM stops training after the current cycle: the checkpoints and --init-net already\n"
+      "written are kept (and named on stderr), the other outputs are not written, and the tool ends by the\n"
+      "signal; a second interrupt ends it at once.\n"};
   return cli::run_tool(info, argc, argv, options, {}, run);
 }

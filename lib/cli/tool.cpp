@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "formats/error.h"
+#include "lib/cli/interrupt.h"
+#include "lib/cli/io.h"
 #include "project_version.h"
 
 namespace cli {
@@ -64,6 +66,8 @@ int run_tool(const ToolInfo& info, int argc, char** argv, po::options_descriptio
   options.add_options()
       ("help,h", "print this help and exit")
       ("version", "print the version and exit");
+  install_interrupt_handlers();
+  StdoutCapture capture;
   try {
     po::variables_map vm;
     const std::vector<std::string> args = number_lists_attached(argc, argv, options);
@@ -75,15 +79,17 @@ int run_tool(const ToolInfo& info, int argc, char** argv, po::options_descriptio
     if (vm.count("help")) {
       std::cout << "usage: " << info.usage << "\n\n" << info.summary << "\n\n" << options;
       if (*info.details) std::cout << "\n" << info.details;
-      return 0;
-    }
-    if (vm.count("version")) {
+    } else if (vm.count("version")) {
       std::cout << info.name << " " << PROJECT_VERSION_STRING << "\n";
-      return 0;
+    } else {
+      po::notify(vm);
+      body(vm);
     }
-    po::notify(vm);
-    body(vm);
+    flush_stdout();
     return 0;
+  } catch (const Interrupted& e) {
+    std::cerr << info.name << ": " << e.what() << "\n";
+    die_by_signal(e.signal_number());
   } catch (const po::error& e) {
     std::cerr << info.name << ": " << e.what() << " (see " << info.name << " --help)\n";
   } catch (const UsageError& e) {

@@ -19,8 +19,10 @@ struct ToolInfo {
 // Parses the command line against `options` (to which --help and --version
 // are added) and `positional`, then calls `body`. Composing multi-token
 // options take negative numbers ("--init-params 1 -1 0.3 1 0.5"). Returns the exit status:
-// 0 on success, 1 on bad usage or bad input (message on stderr), 0 after
-// --help/--version.
+// 0 on success, 1 on bad usage, bad input or output that could not be written
+// (stdout included; message on stderr), 0 after --help/--version. SIGINT and
+// SIGTERM end the tool by the signal, after removing temporary files (see
+// interrupt.h).
 int run_tool(const ToolInfo& info, int argc, char** argv, po::options_description options,
              const po::positional_options_description& positional,
              const std::function<void(const po::variables_map&)>& body);

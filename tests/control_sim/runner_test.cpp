@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <sstream>
 
 #include "lib/control/trials.h"
@@ -36,7 +37,9 @@ control::WalkSetup short_setup(double seconds) {
 }
 
 TEST(OdeRunner, EllipseControllerReproducesTheTeachersWalk) {
-  const auto teacher = run(tool_path("ode-teacher") + " --patterns 300 -o /dev/null --summary - --x0 2");
+  const std::string dir = test_support::temp_dir();
+  const auto teacher = run(tool_path("ode-teacher") + " --patterns 300 -o " + dir + "/learn.pat --summary - --x0 2");
+  std::filesystem::remove_all(dir);
   const auto runner = run(tool_path("ode-runner") + " --controller ellipse --duration 15 --summary - --x0 2");
   ASSERT_EQ(teacher.exit_code, 0) << teacher.err;
   ASSERT_EQ(runner.exit_code, 0) << runner.err;
