@@ -87,15 +87,6 @@ TEST_P(VariantNet, BehavesAsSnnsDid) {
     EXPECT_EQ(without_line2(resave(path)), expected);
     return;
   }
-  if (GetParam() == "L.net") {
-    // No SNNS output was recorded for L.net, yet it is byte for byte the
-    // corpus letters.net, which SNNS loads (its resave is a golden file): the
-    // missing .out cannot be a refusal of the content. We accept it, like
-    // letters.net.
-    ASSERT_EQ(read_file(path), read_file(shared_path("snns-corpus/letters.net")));
-    EXPECT_EQ(without_line2(resave(path)), without_line2(read_file(shared_path("golden/resave/letters.net"))));
-    return;
-  }
   try {
     snns::read_network_file(read_file(path), path);
     FAIL() << "SNNS refused " << GetParam();

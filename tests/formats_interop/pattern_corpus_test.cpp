@@ -76,13 +76,6 @@ TEST(PatternCorpusList, HasAllThirtySevenFiles) {
   EXPECT_EQ(shared_files("snns-corpus", ".pat").size(), 37u);
 }
 
-// A corpus file with exactly the bytes of `text`, or "".
-std::string identical_corpus_file(const std::string& text) {
-  for (const std::string& name : shared_files("snns-corpus", ".pat"))
-    if (test_support::read_file(test_support::shared_path("snns-corpus/" + name)) == text) return name;
-  return {};
-}
-
 class PatternVariant : public testing::TestWithParam<std::string> {};
 
 TEST_P(PatternVariant, BehavesAsSnnsDid) {
@@ -93,16 +86,6 @@ TEST_P(PatternVariant, BehavesAsSnnsDid) {
   if (fs::exists(out_path)) {
     const std::string expected = test_support::read_file(out_path);
     EXPECT_TRUE(without_line2(resave(text, path)) == without_line2(expected)) << "differs from " << out_path;
-    return;
-  }
-  const std::string twin = identical_corpus_file(text);
-  if (!twin.empty()) {
-    // Refused by SNNS without a .out, yet byte for byte a corpus file that
-    // SNNS loads and resaves (FORMATS.md §6.2, golden/resave-pat). Its
-    // refusal cannot come from the content, so we hold it to the corpus
-    // file's golden instead.
-    const std::string golden = test_support::read_file(test_support::shared_path("golden/resave-pat/" + twin));
-    EXPECT_TRUE(without_line2(resave(text, path)) == without_line2(golden)) << path << " vs " << twin;
     return;
   }
   try {
