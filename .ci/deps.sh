@@ -3,7 +3,8 @@
 # Runs apt-get as root, or through sudo for a normal user.
 set -euo pipefail
 packages=(g++ cmake make pkg-config libode-dev libeigen3-dev libboost-dev
-          libboost-program-options-dev libgtest-dev gnuplot-nox chromium valgrind)
+          libboost-program-options-dev libgtest-dev gnuplot-nox chromium valgrind
+          help2man man-db)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

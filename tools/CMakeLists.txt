@@ -1,5 +1,20 @@
 # One thin main per tool: tools/NAME.cpp becomes the executable NAME. Tools
 # named ode-* drive the robot simulation and link the robot library too.
+include(GNUInstallDirs)
+
+# The NAME line of each tool's man page; the rest comes from its --help.
+set(MAN_NAME_snns-fmt "print SNNS network and pattern files exactly as SNNS 4.3 saves them")
+set(MAN_NAME_elman-net "create an untrained Elman or Jordan net as SNNS's BigNet panel does")
+set(MAN_NAME_elman-train "train an Elman or Jordan net with SNNS's JE_ learning functions")
+set(MAN_NAME_elman-test "apply a net to patterns: SNNS's errors and result file")
+set(MAN_NAME_ode-teacher "walk the ODE quadruped with the half-ellipse gait and write training patterns")
+set(MAN_NAME_ode-runner "walk the ODE quadruped with a trained net, closed loop, and measure the walk")
+
+find_program(HELP2MAN help2man)
+if(NOT HELP2MAN)
+  message(WARNING "help2man not found: no man pages (bash .ci/deps.sh installs it)")
+endif()
+
 file(GLOB TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${TOOL_SOURCES})
   get_filename_component(tool ${src} NAME_WE)
@@ -8,5 +23,19 @@ foreach(src ${TOOL_SOURCES})
   if(tool MATCHES "^ode-")
     target_link_libraries(${tool} PRIVATE control robot)
   endif()
-  install(TARGETS ${tool} RUNTIME DESTINATION bin)
+  install(TARGETS ${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  if(HELP2MAN)
+    if(NOT DEFINED MAN_NAME_${tool})
+      message(FATAL_ERROR "tools/CMakeLists.txt: no MAN_NAME_${tool} line for the man page")
+    endif()
+    set(page ${CMAKE_CURRENT_BINARY_DIR}/man/${tool}.1)
+    add_custom_command(OUTPUT ${page}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/man
+      COMMAND ${HELP2MAN} --no-info --section=1 --name=${MAN_NAME_${tool}} --output=${page} $<TARGET_FILE:${tool}>
+      DEPENDS ${tool}
+      COMMENT "man page of ${tool}"
+      VERBATIM)
+    add_custom_target(${tool}-man ALL DEPENDS ${page})
+    install(FILES ${page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  endif()
 endforeach()

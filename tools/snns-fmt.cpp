@@ -75,8 +75,9 @@ const char* kDetails =
     "unchanged, but not what SNNS writes.\n"
     "\n"
     "A file SNNS would refuse is refused with one line \"file:line: reason\" on\n"
-    "stderr and exit status 1; nothing is written for it. With -o the output file\n"
-    "is replaced atomically, or left as it was on any error.\n";
+    "stderr and exit status 1; nothing is written for it. With -o a regular output\n"
+    "file is replaced atomically, or left as it was on any error; a device, a FIFO\n"
+    "or /dev/fd/N is written in place.\n";
 
 }  // namespace
 
@@ -88,7 +89,7 @@ int main(int argc, char** argv) {
       ("check", cli::po::bool_switch(&options.check), "only validate: print nothing, exit 1 at the first bad file")
       ("keep-order", cli::po::bool_switch(&options.keep_order),
        "write .net lists in file order instead of reversing them (not what SNNS does)")
-      ("output,o", cli::po::value(&options.output), "write to FILE (atomically) instead of stdout; one input only")
+      ("output,o", cli::po::value(&options.output), "write to FILE instead of stdout; one input only")
       ("file", cli::po::value(&files), "input files");
   cli::po::positional_options_description positional;
   positional.add("file", -1);

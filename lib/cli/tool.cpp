@@ -77,7 +77,7 @@ int run_tool(const ToolInfo& info, int argc, char** argv, po::options_descriptio
                   .run(),
               vm);
     if (vm.count("help")) {
-      std::cout << "usage: " << info.usage << "\n\n" << info.summary << "\n\n" << options;
+      std::cout << "Usage: " << info.usage << "\n\n" << info.summary << "\n\n" << options;
       if (*info.details) std::cout << "\n" << info.details;
     } else if (vm.count("version")) {
       std::cout << info.name << " " << PROJECT_VERSION_STRING << "\n";
