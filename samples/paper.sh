@@ -50,6 +50,18 @@ rm -rf "$out"
 mkdir -p "$out/runs" "$out/figures"
 out=$(cd "$out" && pwd)
 log() { printf '[%s] %s\n' "$(date +%H:%M:%S)" "$*" >&2; }
+# Each table is written whole or not at all: into a temporary file, then renamed.
+into() { cat > "$1.tmp" && mv "$1.tmp" "$1"; }
+# An interrupted run leaves no temporary file, says what it left, and ends by
+# the signal, so that a calling script stops too.
+interrupted() {
+  find "$out" -name '*.tmp*' -type f -delete 2> /dev/null
+  echo "paper.sh: interrupted; $out is incomplete (a new run rebuilds it)" >&2
+  trap - "$1"
+  kill -s "$1" $$
+}
+trap 'interrupted INT' INT
+trap 'interrupted TERM' TERM
 export SOURCE_DATE_EPOCH=${SOURCE_DATE_EPOCH:-$(date +%s)}
 
 log "1. teacher: $patterns patterns ($split learning, the rest generalisation)"
@@ -89,7 +101,7 @@ done
   2> "$out/final_walks.log"
 
 log "5. Table 5"
-awk -f "$here/lib/baselines.awk" "$out/learn.pat" "$out/gen.pat" > "$out/baselines.tsv"
+awk -f "$here/lib/baselines.awk" "$out/learn.pat" "$out/gen.pat" | into "$out/baselines.tsv"
 {
   printf 'kind\tseed\tbest_epoch\tmse_learn\tmse_gen\tbest_walks\tbest_distance_m\tselected\tselected_walks\tselected_distance_m\n'
   for dir in "$out"/runs/*; do
@@ -105,8 +117,8 @@ awk -f "$here/lib/baselines.awk" "$out/learn.pat" "$out/gen.pat" > "$out/baselin
     printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$kind" "$seed" "$errors" "$(walk_of "$dir/best.net")" "$selected" \
       "$(walk_of "$selected_net")"
   done
-} > "$out/table5.tsv"
-"$here/lib/table5.sh" "$out" > "$out/table5.md"
+} | into "$out/table5.tsv"
+"$here/lib/table5.sh" "$out" | into "$out/table5.md"
 
 walker() { if [ -f "$1/selected.net" ]; then echo "$1/selected.net"; else echo "$1/best.net"; fi; }
 
@@ -130,6 +142,6 @@ for dir in "$out"/runs/noise-*; do noise_nets+=" $(walker "$dir")"; done
   --trials "$robust_trials" --duration "$robust_walk" $robust_quick
 
 log "8. report"
-"$here/lib/report.sh" "$out" "$best_run" > "$out/report.md"
+"$here/lib/report.sh" "$out" "$best_run" | into "$out/report.md"
 log "done: $out/report.md"
 echo "$out/report.md"

@@ -51,6 +51,16 @@ per_net() {  # trials per net so that the column has at least $trials
 }
 
 tsv=$out/robustness.tsv
+# An interrupt leaves no temporary table behind and ends the script by the
+# signal (the finished tables and per-column summaries stay).
+interrupted() {
+  rm -f "$tsv.tmp" "$out/robustness.md.tmp"
+  echo "robustness.sh: interrupted; $tsv not written" >&2
+  trap - "$1"
+  kill -s "$1" $$
+}
+trap 'interrupted INT' INT
+trap 'interrupted TERM' TERM
 : > "$tsv.tmp"
 index=0
 for entry in "${conditions[@]}"; do
