@@ -117,7 +117,7 @@ TEST_F(ToolOutput, ProcessSubstitutionReceivesTheOutput) {
 TEST_F(ToolOutput, AClosedReaderEndsTheToolQuietly) {
   write_file(dir + "/big.pat", pattern_file(100000));  // megabytes: far more than a pipe holds
   const auto r = run("bash -c '" + tool_path("snns-fmt") + " " + dir + "/big.pat " + dir +
-                     "/big.pat | head -c 10 > /dev/null; echo ${PIPESTATUS[0]}'");
+                     "/big.pat | head -c 10 > " + dir + "/head.out; echo ${PIPESTATUS[0]}'");
   EXPECT_EQ(r.out, std::to_string(128 + SIGPIPE) + "\n");
   EXPECT_EQ(r.err, "");
 }
