@@ -52,6 +52,8 @@ add_suite(control_sim sim LIBS control TOOLS ode-runner ode-teacher elman-net el
 # pipeline: samples/paper.sh --reduced end to end, and its pictures.
 add_suite(pipeline pipeline WHOLE TOOLS ode-teacher elman-net elman-train elman-test ode-runner)
 add_suite(viewer sim WHOLE TOOLS ode-runner)
+# unit: the fuzz targets replayed on their kept corpus (tests/fuzz/replay.cmake).
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay.cmake)
 
 # portable: the training suites once more on valgrind's CPU, which reports
 # no AVX-512, so the AVX2/SSE paths that CPUs without it run are tested on

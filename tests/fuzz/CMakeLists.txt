@@ -1,5 +1,7 @@
-# libFuzzer targets, one per reader: tests/fuzz/NAME_fuzz.cpp becomes NAME_fuzz.
-# Configure with CXX=clang++ -DFUZZ=ON; run e.g. build/tests/fuzz/pattern_fuzz -max_total_time=600.
+# libFuzzer targets: tests/fuzz/NAME_fuzz.cpp becomes NAME_fuzz. Configure with
+# CXX=clang++ -DFUZZ=ON; run them as README.md says, with corpus/NAME and
+# snns.dict. tests/CMakeLists.txt replays the same sources on the kept corpus
+# in ordinary builds (replay_main.cpp).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "FUZZ=ON needs clang++ (CXX=clang++)")
 endif()
@@ -9,5 +11,5 @@ foreach(src ${FUZZ_SOURCES})
   add_executable(${name} ${src})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(${name} PRIVATE snns_formats)
+  target_link_libraries(${name} PRIVATE cli snns_formats)
 endforeach()

@@ -1,6 +1,10 @@
 // libFuzzer entry for the .net reader: whatever it accepts must be writable
 // (or refused by the writer's line-length check), and what it writes must be
-// accepted again.
+// accepted again and, in the --keep-order layout (snns-fmt --keep-order),
+// written back to the same text: bytes -> read -> write -> read -> write
+// gives the same second and third text. The default layout reverses the
+// link lists on every load+save (FORMATS.md §2.15), so only keep-order is
+// idempotent after one pass.
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -10,6 +14,8 @@
 #include "formats/network_file.h"
 
 namespace {
+
+const char* const kDate = "Thu Jan  1 00:00:00 1970";
 
 bool fits(int v, int width) { return std::to_string(v).size() <= static_cast<size_t>(width); }
 
@@ -30,6 +36,12 @@ bool readable_by_snns(const snns::NetworkFile& net) {
   return true;
 }
 
+// As snns-fmt --keep-order saves a loaded net.
+std::string write_keep_order(snns::NetworkFile net) {
+  snns::reverse_list_order(net);
+  return snns::write_network_file(net, kDate);
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -40,17 +52,21 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const snns::FileError&) {
     return 0;
   }
-  std::string out;
+  std::string first;
   try {
-    out = snns::write_network_file(net, "Thu Jan  1 00:00:00 1970");
+    first = write_keep_order(net);
   } catch (const snns::NetworkSaveError&) {
     return 0;
   }
   if (!readable_by_snns(net)) return 0;
   try {
-    snns::read_network_file(out, "rewritten.net");
+    // Our own output must load again, save again (the same widths), and
+    // give the same text.
+    if (write_keep_order(snns::read_network_file(first, "rewritten.net")) != first) std::abort();
   } catch (const snns::FileError&) {
-    std::abort();  // our own output must load again
+    std::abort();
+  } catch (const snns::NetworkSaveError&) {
+    std::abort();
   }
   return 0;
 }
