@@ -11,7 +11,8 @@
 
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
-#include "lib/control/net_controller.h"
+#include "lib/control/gait_io.h"
+#include "lib/control/net_gait_controller.h"
 #include "lib/control/trials.h"
 #include "lib/control/walk_setup.h"
 #include "lib/elman/files.h"
@@ -22,11 +23,9 @@ namespace po = cli::po;
 using control::ControllerKind;
 
 const char* const kDetails =
-    "The net controller: every control step it builds the 16 inputs exactly as\n"
-    "ode-teacher writes them (the 12 measured angles FL, FR, RL, RR x hip, knee,\n"
-    "ankle, scaled from [lo - m R, hi + m R] to [-1, 1], then the 4 bumpers, -1\n"
-    "swing / +1 contact), runs one JE_Order step of the net (contexts carry over),\n"
-    "maps the 12 outputs back to angles, clamps them to the joint limits and\n"
+    "The net controller: every control step it encodes what the robot measures\n"
+    "exactly as ode-teacher writes its patterns (below), runs one JE_Order step\n"
+    "of the net (contexts carry over), decodes the outputs into joint targets and\n"
     "holds them as motor targets for the control step. --margin must be the one\n"
     "the training patterns were made with.\n"
     "A trial \"walks\" when it does not fall and covers at least 90% of the\n"
@@ -86,9 +85,9 @@ void run(const po::variables_map& vm) {
                                                  : (net_files.empty() ? "ellipse" : "net");
   if (kind_name != "net" && kind_name != "ellipse")
     throw cli::UsageError("--controller must be net or ellipse (near \"" + kind_name + "\")");
-  const ControllerKind kind = kind_name == "net" ? ControllerKind::Net : ControllerKind::Ellipse;
+  const ControllerKind kind = kind_name == "net" ? ControllerKind::Net : ControllerKind::Teacher;
   if (kind == ControllerKind::Net && net_files.empty()) throw cli::UsageError("--controller net needs --net FILE");
-  if (kind == ControllerKind::Ellipse && !net_files.empty())
+  if (kind == ControllerKind::Teacher && !net_files.empty())
     throw cli::UsageError("--net is for --controller net");
   if (vm.count("best") && kind != ControllerKind::Net) throw cli::UsageError("--best needs --net files");
 
@@ -115,13 +114,13 @@ void run(const po::variables_map& vm) {
 
   // The yardstick of "walks": the teacher's distance, undisturbed, under the
   // same robot and gait options (the ellipse walks themselves when they are that).
-  const bool is_reference = kind == ControllerKind::Ellipse && control::is_undisturbed(setup);
+  const bool is_reference = kind == ControllerKind::Teacher && control::is_undisturbed(setup);
   std::future<double> reference_walk;
   if (!is_reference)
     reference_walk = std::async(std::launch::async, [&setup] {
       control::TrialOptions single;
       single.threads = 1;
-      return control::run_trials(control::undisturbed(setup), {}, {{ControllerKind::Ellipse, -1, 0, setup.seed}},
+      return control::run_trials(control::undisturbed(setup), {}, {{ControllerKind::Teacher, -1, 0, setup.seed}},
                                  single)
           .front()
           .summary.distance;
@@ -198,11 +197,12 @@ int main(int argc, char** argv) {
   control::add_walk_options(options);
   po::positional_options_description positional;
   positional.add("net", -1);
+  const std::string details = kDetails + control::GaitIo(robot::RobotModel()).description();
   const cli::ToolInfo info{"ode-runner", "ode-runner [--net FILE|-]... [options]",
                            "Walks the simulated quadruped (ODE) closed loop with trained Elman nets, or with\n"
                            "the half-ellipse teacher (--controller ellipse), under optional disturbances,\n"
                            "and measures the walks: distance, drift, heading, roll/pitch, falls, tracking,\n"
                            "bumper duty, gait period, and the net's phase-aligned difference from the teacher.",
-                           kDetails};
+                           details.c_str()};
   return cli::run_tool(info, argc, argv, options, positional, run);
 }

@@ -8,10 +8,10 @@
 #include "formats/timestamp.h"
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
+#include "lib/control/gait_io.h"
 #include "lib/control/teacher_patterns.h"
 #include "lib/control/trajectory.h"
 #include "lib/control/walk_setup.h"
-#include "lib/robot/pattern_scaling.h"
 #include "lib/robot/run_walk.h"
 #include "lib/robot/teacher.h"
 
@@ -20,16 +20,9 @@ namespace {
 using namespace robot;
 
 const char* const kDetails =
-    "Patterns: one per control step c (t = c * dt). Inputs (16 units): the 12\n"
-    "joint angles measured at t, in the order FL, FR, RL, RR x (hip, knee,\n"
-    "ankle), then the 4 bumpers FL, FR, RL, RR (-1 swing, +1 contact of the paw\n"
-    "in the last physics step). Outputs (12 units): the teacher's targets\n"
-    "computed at step c and held over [t, t + dt], same joint order. Pattern 1\n"
-    "is the settled start pose.\n"
-    "Scaling: each angle maps linearly from [lo - m R, hi + m R] to [-1, 1],\n"
-    "where [lo, hi] are the joint's limits (deg: front hip [-30, 90], knee\n"
-    "[-120, 0], ankle [-15, 60]; rear hip [-90, 30], knee [0, 120], ankle\n"
-    "[-60, 15]), R = hi - lo and m = --margin.\n"
+    "Patterns: one per control step c (t = c * dt): the angles measured and the\n"
+    "bumpers at t, and the teacher's targets computed at step c and held over\n"
+    "[t, t + dt]. Pattern 1 is the settled start pose.\n"
     "Angles: rotation about the lateral axis (+z = left), right-hand rule, 0 =\n"
     "link straight down with the paw level; a positive hip angle moves the paw\n"
     "backward. The robot walks toward -x (the head).\n"
@@ -59,8 +52,7 @@ void run(const cli::po::variables_map& vm) {
   setup.run.start_pose = teacher.start_pose();
   control::configure_push(setup, setup.seed, setup.run);
 
-  const PatternScaling scaling(setup.model, setup.margin);
-  control::TeacherPatterns patterns(scaling, noise, setup.seed);
+  control::TeacherPatterns patterns(control::GaitIo(setup.model, setup.margin), noise, setup.seed);
   control::TrajectoryRecorder trajectory;
   std::vector<WalkObserver*> observers{&patterns};
   if (vm.count("log-trajectory")) observers.push_back(&trajectory);
@@ -95,12 +87,13 @@ int main(int argc, char** argv) {
     ("input-noise", po::value<double>()->default_value(0), "Gaussian SD (deg) on the angles written as inputs");
   // clang-format on
   control::add_walk_options(options);
+  const std::string details = kDetails + control::GaitIo(robot::RobotModel()).description();
   const cli::ToolInfo info{"ode-teacher", "ode-teacher [options]",
                            "Walks the simulated quadruped (ODE) with the paper's teacher: half-ellipse paw\n"
                            "trajectories turned into joint angles by Powell's method (or the closed-form\n"
                            "IK), tracked by the motor law Vel = -k(theta - theta_d), FMax = tau_max. Writes\n"
                            "the walk as SNNS pattern files (16 inputs, 12 outputs) and prints a summary\n"
                            "(distance, drift, roll/pitch, falls, tracking RMS, bumper duty) on stderr.",
-                           kDetails};
+                           details.c_str()};
   return cli::run_tool(info, argc, argv, options, {}, run);
 }

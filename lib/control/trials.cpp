@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "lib/control/net_controller.h"
+#include "lib/control/net_gait_controller.h"
 #include "lib/control/trajectory.h"
 #include "lib/robot/teacher.h"
 
@@ -24,18 +24,17 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
   robot::Teacher teacher(setup.model, setup.teacher);
   run.start_pose = teacher.start_pose();
   TrajectoryRecorder recorder(options.record);
-  if (spec.kind == ControllerKind::Ellipse) {
+  if (spec.kind == ControllerKind::Teacher) {
     result.controller = "ellipse";
     result.summary = robot::run_walk(setup.model, run, teacher, &recorder);
   } else {
     const GaitNet& gait_net = nets.at(spec.net);
     result.controller = gait_net.name;
-    const robot::PatternScaling scaling(setup.model, setup.margin);
-    NetControllerOptions net_options;
+    NetGaitControllerOptions net_options;
     net_options.context_init = options.context_init;
     net_options.sensor_noise_deg = options.sensor_noise_deg;
     net_options.noise_seed = spec.seed;
-    NetController controller(gait_net.net, setup.model, scaling, net_options);
+    NetGaitController controller(gait_net.net, GaitIo(setup.model, setup.margin), net_options);
     result.summary = robot::run_walk(setup.model, run, controller, &recorder);
   }
   result.phase_rms = phase_aligned_rms(cycle, recorder.targets());
@@ -76,7 +75,7 @@ std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<Ga
   for (std::thread& t : pool) t.join();
   for (std::size_t i = 0; i < specs.size(); ++i) {
     if (!errors[i]) continue;
-    const std::string who = specs[i].kind == ControllerKind::Ellipse ? "ellipse" : nets.at(specs[i].net).name;
+    const std::string who = specs[i].kind == ControllerKind::Teacher ? "ellipse" : nets.at(specs[i].net).name;
     try {
       std::rethrow_exception(errors[i]);
     } catch (const std::exception& e) {

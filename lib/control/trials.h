@@ -14,7 +14,8 @@
 
 namespace control {
 
-enum class ControllerKind { Net, Ellipse };
+// The teacher is called "ellipse" in options and tables (--controller ellipse).
+enum class ControllerKind { Net, Teacher };
 
 struct GaitNet {
   std::string name;  // file name, for tables and messages
@@ -22,7 +23,7 @@ struct GaitNet {
 };
 
 struct TrialSpec {
-  ControllerKind kind = ControllerKind::Ellipse;
+  ControllerKind kind = ControllerKind::Teacher;
   int net = -1;    // index into the nets, for ControllerKind::Net
   int trial = 0;   // 0-based trial number
   std::uint64_t seed = 1;  // rough floor, push time and sensor noise of this trial

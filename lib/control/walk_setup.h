@@ -6,7 +6,6 @@
 #include <optional>
 
 #include "lib/cli/tool.h"
-#include "lib/robot/pattern_scaling.h"
 #include "lib/robot/run_walk.h"
 #include "lib/robot/teacher.h"
 

@@ -6,7 +6,7 @@
 
 namespace robot {
 
-WalkSummary run_walk(const RobotModel& model, const RunOptions& options, Controller& controller,
+WalkSummary run_walk(const RobotModel& model, const RunOptions& options, GaitController& controller,
                      WalkObserver* observer) {
   const auto wall_start = std::chrono::steady_clock::now();
   const double h = options.simulation.physics_step;
@@ -23,16 +23,16 @@ WalkSummary run_walk(const RobotModel& model, const RunOptions& options, Control
   const long settle_steps = std::lround(options.settle_time / h);
   sim_options.start_time = -settle_steps * h;
   Simulation sim(model, sim_options, options.start_pose);
-  JointController motors(options.motor);
+  MotorLaw motor_law(options.motor);
   WalkMetrics metrics(options.fall_angle);
 
   auto physics_step = [&] {
-    motors.apply(sim);
+    motor_law.apply(sim);
     sim.step();
-    metrics.physics_step(sim, motors.targets());
-    if (observer) observer->physics_step(sim, motors.targets());
+    metrics.physics_step(sim, motor_law.targets());
+    if (observer) observer->physics_step(sim, motor_law.targets());
   };
-  motors.set_targets(options.start_pose);
+  motor_law.set_targets(options.start_pose);
   for (long i = 0; i < settle_steps; ++i) physics_step();
   metrics.start(sim);
   for (long c = 0; c < options.control_steps; ++c) {
@@ -47,7 +47,7 @@ WalkSummary run_walk(const RobotModel& model, const RunOptions& options, Control
                                                       std::to_string(obs.time) + " s");
     metrics.control_step(obs);
     if (observer) observer->control_step(obs, targets, sim);
-    motors.set_targets(targets);
+    motor_law.set_targets(targets);
     for (long k = 0; k < substeps; ++k) physics_step();
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

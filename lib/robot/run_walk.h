@@ -4,8 +4,8 @@
 // (Eq. 5 motor law every physics step) for the control step.
 #include <vector>
 
-#include "lib/robot/controller.h"
-#include "lib/robot/joint_controller.h"
+#include "lib/robot/gait_controller.h"
+#include "lib/robot/motor_law.h"
 #include "lib/robot/simulation.h"
 #include "lib/robot/walk_metrics.h"
 
@@ -51,7 +51,7 @@ class ObserverList : public WalkObserver {
 
 // Throws std::invalid_argument for bad options and SimulationError when the
 // state becomes non-finite.
-WalkSummary run_walk(const RobotModel& model, const RunOptions& options, Controller& controller,
+WalkSummary run_walk(const RobotModel& model, const RunOptions& options, GaitController& controller,
                      WalkObserver* observer = nullptr);
 
 }  // namespace robot

@@ -3,7 +3,7 @@
 // time, turned into joint angles by the leg IK.
 #include <unordered_map>
 
-#include "lib/robot/controller.h"
+#include "lib/robot/gait_controller.h"
 #include "lib/robot/gait.h"
 #include "lib/robot/ik.h"
 
@@ -25,7 +25,7 @@ struct IkStatistics {
   double max_sole_error = 0;  // m
 };
 
-class Teacher : public Controller {
+class Teacher : public GaitController {
  public:
   // Checks the whole cycle with the closed-form IK first, so an unreachable
   // gait (e.g. y0 too low) fails here: std::invalid_argument naming the leg and

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "lib/robot/controller.h"
+#include "lib/robot/gait_controller.h"
 #include "lib/robot/simulation.h"
 
 namespace robot {

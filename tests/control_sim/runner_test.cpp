@@ -54,7 +54,7 @@ TEST(Trials, DisturbancesAreReproducibleForASeedAndIndependentOfThreads) {
   setup.run.simulation.rough.max_height = 0.01;
   setup.push_impulse = 4.0;  // at a time drawn from each trial's seed
   std::vector<control::TrialSpec> specs;
-  for (std::uint64_t seed : {3, 3, 4}) specs.push_back({control::ControllerKind::Ellipse, -1, 0, seed});
+  for (std::uint64_t seed : {3, 3, 4}) specs.push_back({control::ControllerKind::Teacher, -1, 0, seed});
   control::TrialOptions options;
   options.threads = 1;
   const auto serial = control::run_trials(setup, {}, specs, options);

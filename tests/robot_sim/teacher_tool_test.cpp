@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "formats/pattern_file.h"
-#include "lib/robot/pattern_scaling.h"
 #include "support/test_support.h"
 
 namespace {

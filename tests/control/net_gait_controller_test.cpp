@@ -1,4 +1,4 @@
-// The net controller on tiny nets built here: inputs scaled as ode-teacher
+// The net gait controller on tiny nets built here: inputs scaled as ode-teacher
 // writes them, one JE_Order step per control step with the contexts carried
 // over, outputs unscaled and clamped to the joint limits.
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "lib/control/net_controller.h"
+#include "lib/control/net_gait_controller.h"
 #include "lib/control/phase_alignment.h"
 
 namespace {
@@ -52,7 +52,7 @@ NetworkFile accumulator_net(float context_act) {
 
 struct Fixture {
   robot::RobotModel model;
-  robot::PatternScaling scaling{model, 0.1};
+  control::GaitIo io{model, 0.1};
 };
 
 robot::Observation observation(const robot::Angles& angles) {
@@ -62,12 +62,12 @@ robot::Observation observation(const robot::Angles& angles) {
   return obs;
 }
 
-TEST(NetController, CopyingNetReturnsTheMeasuredAnglesAndClampsToTheLimits) {
+TEST(NetGaitController, CopyingNetReturnsTheMeasuredAnglesAndClampsToTheLimits) {
   Fixture fx;
   const elman::ElmanNetwork net = elman::ElmanNetwork::from_file(accumulator_net(0.0f), "copy");
-  control::NetControllerOptions options;
+  control::NetGaitControllerOptions options;
   options.context_init = 0.0f;
-  control::NetController controller(net, fx.model, fx.scaling, options);
+  control::NetGaitController controller(net, fx.io, options);
   robot::Angles angles{};
   for (int j = 0; j < robot::kJoints; ++j) {
     const robot::Range r = fx.model.limit(j / 3, j % 3);
@@ -84,40 +84,40 @@ TEST(NetController, CopyingNetReturnsTheMeasuredAnglesAndClampsToTheLimits) {
   EXPECT_DOUBLE_EQ(clamped[robot::joint_index(robot::FR, 1)], knee.hi);
 }
 
-TEST(NetController, ContextsCarryOverFromStepToStep) {
+TEST(NetGaitController, ContextsCarryOverFromStepToStep) {
   Fixture fx;
   const elman::ElmanNetwork net = elman::ElmanNetwork::from_file(accumulator_net(0.25f), "acc");
   robot::Angles angles{};
   const robot::Range hip = fx.model.limit(robot::FL, 0);
-  const robot::Range span = fx.scaling.span(0);
+  const robot::Range span = fx.io.span(0);
   const double mid = (span.lo + span.hi) / 2, unit_angle = (span.hi - span.lo) / 2;
   angles[0] = mid + 0.1 * unit_angle;  // input 1 = 0.1
   for (int j = 1; j < robot::kJoints; ++j) angles[j] = fx.model.limit(j / 3, j % 3).lo;
   // From the file's context activation 0.25: output 1 = 0.35, 0.45, 0.55.
-  control::NetController from_file(net, fx.model, fx.scaling, {});
+  control::NetGaitController from_file(net, fx.io, {});
   for (int n = 1; n <= 3; ++n) {
     const double unit_out = 0.25 + 0.1 * n;
     const double expected = std::min(hip.hi, mid + unit_out * unit_angle);
     EXPECT_NEAR(from_file.targets(observation(angles))[0], expected, 1e-5) << n;
   }
   // From a given value instead (the paper's 0.2): 0.3 first.
-  control::NetControllerOptions options;
+  control::NetGaitControllerOptions options;
   options.context_init = 0.2f;
-  control::NetController from_value(net, fx.model, fx.scaling, options);
+  control::NetGaitController from_value(net, fx.io, options);
   EXPECT_NEAR(from_value.targets(observation(angles))[0], mid + 0.3 * unit_angle, 1e-5);
 }
 
-TEST(NetController, NonFiniteOutputsStopTheWalk) {
+TEST(NetGaitController, NonFiniteOutputsStopTheWalk) {
   Fixture fx;
   NetworkFile f = accumulator_net(0.0f);
   f.units[17].bias = NAN;  // output 1
   f.units[17].act_func = "Act_IdentityPlusBias";
   const elman::ElmanNetwork net = elman::ElmanNetwork::from_file(f, "nan");
-  control::NetController controller(net, fx.model, fx.scaling, {});
+  control::NetGaitController controller(net, fx.io, {});
   EXPECT_THROW(controller.targets(observation({})), std::runtime_error);
 }
 
-TEST(NetController, RefusesNetsThatAreNot16By12) {
+TEST(NetGaitController, RefusesNetsThatAreNot16By12) {
   const elman::ElmanNetwork net = elman::ElmanNetwork::from_file(accumulator_net(0.0f), "ok");
   EXPECT_NO_THROW(control::check_gait_net(net, "ok"));
   NetworkFile g = accumulator_net(0.0f);
@@ -126,7 +126,7 @@ TEST(NetController, RefusesNetsThatAreNot16By12) {
   const elman::ElmanNetwork small = elman::ElmanNetwork::from_file(g, "small");
   EXPECT_THROW(control::check_gait_net(small, "small"), std::invalid_argument);
   Fixture fx;
-  EXPECT_THROW(control::NetController(small, fx.model, fx.scaling, {}), std::invalid_argument);
+  EXPECT_THROW(control::NetGaitController(small, fx.io, {}), std::invalid_argument);
 }
 
 TEST(PhaseAlignment, AShiftedCopyOfTheTeacherHasNoError) {

@@ -13,10 +13,10 @@ struct MotorOptions {
   double max_torque = 30;  // τmax, N·m
 };
 
-class JointController {
+class MotorLaw {
  public:
   // Throws std::invalid_argument for a negative gain or torque.
-  explicit JointController(const MotorOptions& options);
+  explicit MotorLaw(const MotorOptions& options);
   void set_targets(const Angles& targets) { targets_ = targets; }
   const Angles& targets() const { return targets_; }
   // Sets every motor from the measured angles.

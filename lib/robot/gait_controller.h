@@ -1,6 +1,6 @@
 #pragma once
 // What a gait controller sees and returns once per control step: the teacher
-// (ellipse + IK) implements it, and so can a neural-net controller.
+// (ellipse + IK) implements it, and so does control::NetGaitController.
 #include "lib/robot/robot_model.h"
 
 namespace robot {
@@ -12,9 +12,9 @@ struct Observation {
   Bumpers bumpers{}; // paw contact in the last physics step
 };
 
-class Controller {
+class GaitController {
  public:
-  virtual ~Controller() = default;
+  virtual ~GaitController() = default;
   // The 12 target angles (rad) to hold over [t, t + control step).
   virtual Angles targets(const Observation& observation) = 0;
 };
