@@ -94,8 +94,8 @@ void run(const po::variables_map& vm) {
   control::TrialOptions options;
   const std::string context = vm["context-init"].as<std::string>();
   if (context != "file") options.context_init = static_cast<float>(cli::parse_number(context, "--context-init"));
-  options.sensor_noise_deg = vm["sensor-noise"].as<double>();
-  if (!(options.sensor_noise_deg >= 0)) throw cli::UsageError("--sensor-noise must not be negative");
+  setup.disturbances.sensor_noise_deg = vm["sensor-noise"].as<double>();
+  if (!(setup.disturbances.sensor_noise_deg >= 0)) throw cli::UsageError("--sensor-noise must not be negative");
   options.threads = vm["threads"].as<int>();
 
   std::vector<control::GaitNet> nets;
@@ -114,7 +114,7 @@ void run(const po::variables_map& vm) {
 
   // The yardstick of "walks": the teacher's distance, undisturbed, under the
   // same robot and gait options (the ellipse walks themselves when they are that).
-  const bool is_reference = kind == ControllerKind::Teacher && control::is_undisturbed(setup);
+  const bool is_reference = kind == ControllerKind::Teacher && setup.disturbances.nominal();
   std::future<double> reference_walk;
   if (!is_reference)
     reference_walk = std::async(std::launch::async, [&setup] {
@@ -127,7 +127,7 @@ void run(const po::variables_map& vm) {
     });
   std::vector<control::TrialResult> results = control::run_trials(setup, nets, specs, options);
   const double reference = is_reference ? results.front().summary.distance : reference_walk.get();
-  control::mark_walks(results, reference);
+  control::set_reference(results, reference);
 
   std::vector<Row> rows;
   std::map<std::string, std::size_t> row_of;
@@ -137,7 +137,7 @@ void run(const po::variables_map& vm) {
     Row& row = rows[it->second];
     ++row.trials;
     row.falls += r.summary.fell;
-    row.walks += r.walks;
+    row.walks += r.walks();
     row.distance_sum += r.summary.distance;
     row.min_distance = std::min(row.min_distance, r.summary.distance);
     row.max_distance = std::max(row.max_distance, r.summary.distance);
@@ -150,7 +150,7 @@ void run(const po::variables_map& vm) {
     if (r.spec.kind == ControllerKind::Net)
       std::fprintf(stderr, "phase-aligned RMS against the teacher: hip %.2f, knee %.2f, ankle %.2f deg\n",
                    r.phase_rms.joint_deg[0], r.phase_rms.joint_deg[1], r.phase_rms.joint_deg[2]);
-    std::fprintf(stderr, "%s (teacher undisturbed %.3f m)\n", r.walks ? "walks" : "does not walk", reference);
+    std::fprintf(stderr, "%s (teacher undisturbed %.3f m)\n", r.walks() ? "walks" : "does not walk", reference);
   } else {
     print_table(rows, reference, std::cerr);
   }

@@ -46,18 +46,20 @@ void run(const cli::po::variables_map& vm) {
   const double noise = vm["input-noise"].as<double>();
   if (!(noise >= 0)) throw cli::UsageError("--input-noise must not be negative");
 
-  control::WalkSetup setup = control::walk_setup(vm);
-  Teacher teacher(setup.model, setup.teacher);
-  setup.run.control_steps = n;
-  setup.run.start_pose = teacher.start_pose();
-  control::configure_push(setup, setup.seed, setup.run);
+  const control::WalkSetup setup = control::walk_setup(vm);
+  RobotModel model = setup.model;
+  RunOptions run_options = setup.run;
+  run_options.control_steps = n;
+  setup.disturbances.apply(setup.seed, model, run_options);
+  Teacher teacher(model, setup.teacher);
+  run_options.start_pose = teacher.start_pose();
 
-  control::TeacherPatterns patterns(control::GaitIo(setup.model, setup.margin), noise, setup.seed);
+  control::TeacherPatterns patterns(control::GaitIo(model, setup.margin), noise, setup.seed);
   control::TrajectoryRecorder trajectory;
   std::vector<WalkObserver*> observers{&patterns};
   if (vm.count("log-trajectory")) observers.push_back(&trajectory);
   ObserverList observer(observers);
-  const WalkSummary summary = run_walk(setup.model, setup.run, teacher, &observer);
+  const WalkSummary summary = run_walk(model, run_options, teacher, &observer);
 
   std::cerr << summary_text(summary);
   const IkStatistics& ik = teacher.statistics();

@@ -18,24 +18,24 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
                     const TrialOptions& options, const std::vector<robot::Angles>& cycle) {
   TrialResult result;
   result.spec = spec;
+  robot::RobotModel model = setup.model;
   robot::RunOptions run = setup.run;
-  run.simulation.rough.seed = spec.seed;
-  result.push_time = configure_push(setup, spec.seed, run);
-  robot::Teacher teacher(setup.model, setup.teacher);
+  result.push_time = setup.disturbances.apply(spec.seed, model, run);
+  robot::Teacher teacher(model, setup.teacher);
   run.start_pose = teacher.start_pose();
   TrajectoryRecorder recorder(options.record);
   if (spec.kind == ControllerKind::Teacher) {
     result.controller = "ellipse";
-    result.summary = robot::run_walk(setup.model, run, teacher, &recorder);
+    result.summary = robot::run_walk(model, run, teacher, &recorder);
   } else {
     const GaitNet& gait_net = nets.at(spec.net);
     result.controller = gait_net.name;
     NetGaitControllerOptions net_options;
     net_options.context_init = options.context_init;
-    net_options.sensor_noise_deg = options.sensor_noise_deg;
+    net_options.sensor_noise_deg = setup.disturbances.sensor_noise_deg;
     net_options.noise_seed = spec.seed;
-    NetGaitController controller(gait_net.net, GaitIo(setup.model, setup.margin), net_options);
-    result.summary = robot::run_walk(setup.model, run, controller, &recorder);
+    NetGaitController controller(gait_net.net, GaitIo(model, setup.margin), net_options);
+    result.summary = robot::run_walk(model, run, controller, &recorder);
   }
   result.phase_rms = phase_aligned_rms(cycle, recorder.targets());
   if (options.record) result.trajectory = recorder.text();
@@ -88,30 +88,16 @@ std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<Ga
 
 WalkSetup undisturbed(const WalkSetup& setup) {
   WalkSetup clean = setup;
-  const robot::RobotModel nominal_model;
-  const robot::SimulationOptions nominal;
-  clean.model.contact.friction = nominal_model.contact.friction;
-  clean.run.simulation.payload = nominal.payload;
-  clean.run.simulation.motor_scale = nominal.motor_scale;
-  clean.run.simulation.rough.max_height = 0;
-  clean.push_impulse.reset();
-  clean.push_time.reset();
+  clean.disturbances = Disturbances{};
   return clean;
 }
 
-bool is_undisturbed(const WalkSetup& setup) {
-  const WalkSetup clean = undisturbed(setup);
-  return !setup.push_impulse && setup.model.contact.friction == clean.model.contact.friction &&
-         setup.run.simulation.payload == clean.run.simulation.payload &&
-         setup.run.simulation.motor_scale == clean.run.simulation.motor_scale &&
-         setup.run.simulation.rough.max_height == 0;
+bool TrialResult::walks() const {
+  return !summary.fell && summary.distance >= kWalkFraction * reference_distance;
 }
 
-void mark_walks(std::vector<TrialResult>& results, double reference_distance) {
-  for (TrialResult& r : results) {
-    r.reference_distance = reference_distance;
-    r.walks = !r.summary.fell && r.summary.distance >= kWalkFraction * reference_distance;
-  }
+void set_reference(std::vector<TrialResult>& results, double reference_distance) {
+  for (TrialResult& r : results) r.reference_distance = reference_distance;
 }
 
 std::string trials_tsv_header() {
@@ -129,7 +115,7 @@ std::string trials_tsv_row(const TrialResult& r) {
   if (r.push_time >= 0) std::snprintf(push, sizeof push, "%.3f", r.push_time);
   std::snprintf(tail, sizeof tail, "\t%s\t%d\t%llu\t%s\t%.3f\t%.3f\t%.3f\t%.3f\t%d\t%.4f\n", r.controller.c_str(),
                 r.spec.trial + 1, static_cast<unsigned long long>(r.spec.seed), push, r.phase_rms.joint_deg[0],
-                r.phase_rms.joint_deg[1], r.phase_rms.joint_deg[2], r.phase_rms.all_deg, r.walks ? 1 : 0,
+                r.phase_rms.joint_deg[1], r.phase_rms.joint_deg[2], r.phase_rms.all_deg, r.walks() ? 1 : 0,
                 r.reference_distance);
   return row + tail;
 }

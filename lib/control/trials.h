@@ -31,7 +31,6 @@ struct TrialSpec {
 
 struct TrialOptions {
   std::optional<float> context_init;  // nullopt: the net file's activations
-  double sensor_noise_deg = 0;        // on the angles the net sees (the teacher is open loop)
   bool record = false;                // keep the full trajectory text
   int threads = 0;                    // 0: one per core
 };
@@ -43,23 +42,20 @@ struct TrialResult {
   PhaseRms phase_rms;    // net against the teacher's cycle, by gait phase
   double push_time = -1; // gait time of the push, < 0 = none
   std::string trajectory;  // with TrialOptions::record
-  // Did not fall and covered at least kWalkFraction of the reference
-  // distance (set by mark_walks).
-  bool walks = false;
-  double reference_distance = 0;
+  double reference_distance = 0;  // the teacher's undisturbed distance (set_reference)
+  // Did not fall and covered at least kWalkFraction of the reference distance.
+  bool walks() const;
 };
 
 // What counts as walking: no fall and at least this share of the distance the
 // teacher covers undisturbed under the same robot and gait options.
 constexpr double kWalkFraction = 0.9;
 
-// The setup without disturbances (flat floor, no push, nominal friction,
-// payload and motors): where the reference distance is measured.
+// The setup without disturbances: where the reference distance is measured.
 WalkSetup undisturbed(const WalkSetup& setup);
-bool is_undisturbed(const WalkSetup& setup);
 
-// Sets walks and reference_distance of every result.
-void mark_walks(std::vector<TrialResult>& results, double reference_distance);
+// Sets the reference distance of every result.
+void set_reference(std::vector<TrialResult>& results, double reference_distance);
 
 // Runs every trial. Throws std::runtime_error naming the trial when one fails
 // (diverging simulation, non-finite net outputs) after all have stopped.

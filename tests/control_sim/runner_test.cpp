@@ -51,8 +51,8 @@ TEST(OdeRunner, EllipseControllerReproducesTheTeachersWalk) {
 
 TEST(Trials, DisturbancesAreReproducibleForASeedAndIndependentOfThreads) {
   control::WalkSetup setup = short_setup(12);
-  setup.run.simulation.rough.max_height = 0.01;
-  setup.push_impulse = 4.0;  // at a time drawn from each trial's seed
+  setup.disturbances.floor_roughness = 0.01;
+  setup.disturbances.push_impulse = 4.0;  // at a time drawn from each trial's seed
   std::vector<control::TrialSpec> specs;
   for (std::uint64_t seed : {3, 3, 4}) specs.push_back({control::ControllerKind::Teacher, -1, 0, seed});
   control::TrialOptions options;

@@ -1,0 +1,37 @@
+#pragma once
+// Everything that makes a walk harder than the nominal one, in one value:
+// the tools fill it from their options, a trial applies it to its own copies
+// of the robot model and run options, and "undisturbed" is the default value.
+// A new disturbance is a field here, a line in apply() and in operator==, and
+// its option in walk_setup.cpp.
+#include <cstdint>
+#include <optional>
+
+#include "lib/robot/robot_model.h"
+#include "lib/robot/run_walk.h"
+
+namespace control {
+
+struct Disturbances {
+  double friction = robot::ContactModel{}.friction;  // Coulomb mu of every contact
+  double payload = 0;          // kg added to the body
+  double motor_scale = 1;      // factor on every motor's tau_max (weaker motors < 1)
+  double floor_roughness = 0;  // H, m: rough floor boxes up to H on the path; 0 = flat
+  // A lateral push of this impulse (N·s along +z) at push_time (gait time, s),
+  // or, without a time, at one drawn from the trial's seed.
+  std::optional<double> push_impulse;
+  std::optional<double> push_time;
+  double sensor_noise_deg = 0;  // Gaussian SD on the angles a net sees (the teacher is open loop)
+
+  bool operator==(const Disturbances& other) const;
+  bool operator!=(const Disturbances& other) const { return !(*this == other); }
+  bool nominal() const { return *this == Disturbances{}; }
+
+  // Puts them into a trial's model and run options; `seed` lays the rough
+  // floor and draws the push time (in the middle half of the walk: the gait
+  // established, time left to fall). Returns the push time, < 0 for none.
+  // Sensor noise is the controller's to apply (NetGaitControllerOptions).
+  double apply(std::uint64_t seed, robot::RobotModel& model, robot::RunOptions& run) const;
+};
+
+}  // namespace control
