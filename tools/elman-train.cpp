@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
-#include <limits>
 #include <optional>
 
 #include "formats/number_text.h"
@@ -20,6 +19,7 @@
 #include "lib/elman/init.h"
 #include "lib/elman/order.h"
 #include "lib/elman/training.h"
+#include "lib/elman/training_session.h"
 
 namespace {
 
@@ -41,8 +41,6 @@ std::string result_text(const ElmanNetwork& net, const NetState& state, const Pa
   return snns::write_result_file(result_file(net, order, patterns, options), snns::generated_at_now());
 }
 
-std::string g9(double v) { return snns::printf_text("%.9g", v); }
-
 std::string stopped_message(int signal_number, int cycle, int cycles, const std::vector<std::string>& kept) {
   std::string message = std::string(signal_number == SIGINT ? "interrupted" : "terminated") + " after cycle " +
                         std::to_string(cycle) + " of " + std::to_string(cycles) + "; kept ";
@@ -50,6 +48,45 @@ std::string stopped_message(int signal_number, int cycle, int cycles, const std:
   for (std::size_t i = 0; i < kept.size(); ++i) message += (i ? ", " : "") + kept[i];
   return message + "; wrote nothing else";
 }
+
+// What the session hands back to the tool: checkpoint files, the progress
+// line on a terminal, and stopping on SIGINT/SIGTERM after the current cycle
+// (the final outputs would describe an unfinished run, so none is written).
+class SessionHooks : public SessionObserver {
+ public:
+  SessionHooks(const LoadedNet& loaded, std::string pattern, std::vector<std::string>& kept, bool progress, int cycles)
+      : loaded_(loaded), pattern_(std::move(pattern)), kept_(kept), progress_(progress), cycles_(cycles) {}
+
+  void checkpoint(int cycle, const ElmanNetwork& net, const NetState& state) override {
+    kept_.push_back(checkpoint_name(pattern_, cycle));
+    cli::write_output(kept_.back(), net_text(loaded_, net, state));
+  }
+
+  bool stop_after(int cycle, const Errors& train) override {
+    const auto now = std::chrono::steady_clock::now();
+    if (progress_ && now - started_ > std::chrono::seconds(2) && now - last_shown_ > std::chrono::milliseconds(200)) {
+      last_shown_ = now;
+      shown_ = true;
+      std::fprintf(stderr, "\rcycle %d/%d  SSE %g   ", cycle, cycles_, train.sse);
+    }
+    return stop.requested();
+  }
+
+  void clear_progress() const {
+    if (shown_) std::fprintf(stderr, "\r%60s\r", "");
+  }
+
+  cli::StopOnInterrupt stop;
+
+ private:
+  const LoadedNet& loaded_;
+  std::string pattern_;
+  std::vector<std::string>& kept_;
+  bool progress_;
+  int cycles_;
+  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now(), last_shown_ = started_;
+  bool shown_ = false;
+};
 
 void run(const po::variables_map& vm) {
   const std::string learn_name = vm["learn-func"].as<std::string>();
@@ -115,78 +152,46 @@ void run(const po::variables_map& vm) {
     je_weights(net, state, *init, random);
     trainer.network_initialised();
   }
-  std::vector<std::string> kept;  // files written before the end, named if training is interrupted
+  // Files written before the end, named if training is interrupted.
+  std::vector<std::string> kept;
   if (init && vm.count("init-net")) {
     kept.push_back(vm["init-net"].as<std::string>());
     cli::write_output(kept.back(), net_text(loaded, net, state));
   }
 
-  std::string log = std::string("cycle\tSSE\tMSE\tSSEPU") + (has_test ? "\ttest_SSE\ttest_MSE\ttest_SSEPU" : "") + "\n";
-  const int outputs = static_cast<int>(net.outputs.size());
-  double best_sse = std::numeric_limits<double>::infinity();
-  std::string best_net;
-  const bool progress = isatty(2) && !vm.count("quiet");
-  const auto started = std::chrono::steady_clock::now();
-  auto last_progress = started;
-  bool progress_shown = false;
-  Errors last{};
-  std::string final_net;
-  std::string train_res, test_res;
-  // An interrupt stops training after the current cycle; the final outputs
-  // are then not written, since they would describe an unfinished run.
-  // Once training is over, an interrupt ends the tool at once again.
-  {
-    cli::StopOnInterrupt interrupt;
-    for (int cycle = 1; cycle <= cycles; ++cycle) {
-      last = Errors::of(trainer.train_cycle(net, state, train), train.count, outputs);
-      log += std::to_string(cycle) + "\t" + g9(last.sse) + "\t" + g9(last.mse) + "\t" + g9(last.ssepu);
-      if (save_every > 0 && cycle % save_every == 0) {
-        kept.push_back(checkpoint_name(vm["save-pattern"].as<std::string>(), cycle));
-        cli::write_output(kept.back(), net_text(loaded, net, state));
-      }
-      const bool last_cycle = cycle == cycles;
-      std::string snapshot;
-      if (last_cycle || keep == "best") snapshot = net_text(loaded, net, state);
-      if (last_cycle) {
-        final_net = snapshot;
-        // saveResult continues from the state the last cycle left (ELMAN.md §8).
-        if (vm.count("res")) train_res = result_text(net, state, train);
-      }
-      if (has_test && (cycle % test_interval == 0 || last_cycle)) {
-        Errors t = Errors::of(trainer.test(net, state, test), test.count, outputs);
-        log += "\t" + g9(t.sse) + "\t" + g9(t.mse) + "\t" + g9(t.ssepu);
-        if (t.sse < best_sse) {
-          best_sse = t.sse;
-          best_net = snapshot;
-        }
-        if (last_cycle && vm.count("test-res")) test_res = result_text(net, state, test);
-      } else if (has_test) {
-        log += "\t\t\t";
-      }
-      log += "\n";
-      const auto now = std::chrono::steady_clock::now();
-      if (progress && now - started > std::chrono::seconds(2) && now - last_progress > std::chrono::milliseconds(200)) {
-        last_progress = now;
-        progress_shown = true;
-        std::fprintf(stderr, "\rcycle %d/%d  SSE %g   ", cycle, cycles, last.sse);
-      }
-      if (interrupt.requested()) {
-        if (progress_shown) std::fprintf(stderr, "\r%60s\r", "");
-        throw cli::Interrupted(interrupt.signal_number(), stopped_message(interrupt.signal_number(), cycle, cycles, kept));
-      }
-    }
+  TrainingSessionOptions session;
+  session.cycles = cycles;
+  session.test = has_test ? &test : nullptr;
+  session.test_interval = test_interval;
+  session.keep_best = keep == "best";
+  session.save_every = save_every;
+  int stop_signal = 0;
+  const TrainingOutcome outcome = [&] {  // interrupts stop cleanly during training only
+    SessionHooks hooks(loaded, vm.count("save-pattern") ? vm["save-pattern"].as<std::string>() : "", kept,
+                       isatty(2) && !vm.count("quiet"), cycles);
+    TrainingOutcome o = run_training(trainer, net, state, train, session, hooks);
+    hooks.clear_progress();
+    stop_signal = hooks.stop.signal_number();
+    return o;
+  }();
+  if (outcome.stopped)
+    throw cli::Interrupted(stop_signal, stopped_message(stop_signal, outcome.cycles_done, cycles, kept));
+
+  const NetSnapshot& final = outcome.final;
+  if (outcome.after_test && vm.count("test-res"))
+    cli::write_output(vm["test-res"].as<std::string>(), result_text(final.net, *outcome.after_test, test));
+  // saveResult continues from the state the last cycle left (ELMAN.md §8).
+  if (vm.count("res")) cli::write_output(vm["res"].as<std::string>(), result_text(final.net, final.state, train));
+  if (vm.count("log")) cli::write_output(vm["log"].as<std::string>(), outcome.log);
+  if (!output.empty()) {
+    if (keep == "best" && !outcome.best)
+      throw std::runtime_error("--keep best: no tested cycle had a finite test SSE; no net written");
+    const NetSnapshot& kept_net = keep == "best" ? *outcome.best : final;
+    cli::write_output(output, net_text(loaded, kept_net.net, kept_net.state));
   }
-  if (progress_shown) std::fprintf(stderr, "\r%60s\r", "");
-  if (cycles == 0) final_net = net_text(loaded, net, state);
-  if (!test_res.empty()) cli::write_output(vm["test-res"].as<std::string>(), test_res);
-  if (vm.count("res")) {
-    if (cycles == 0) train_res = result_text(net, state, train);
-    cli::write_output(vm["res"].as<std::string>(), train_res);
-  }
-  if (vm.count("log")) cli::write_output(vm["log"].as<std::string>(), log);
-  if (!output.empty()) cli::write_output(output, keep == "best" ? best_net : final_net);
   if (!vm.count("quiet") && cycles > 0)
-    std::fprintf(stderr, "cycle %d: SSE %g MSE %g SSEPU %g\n", cycles, last.sse, last.mse, last.ssepu);
+    std::fprintf(stderr, "cycle %d: SSE %g MSE %g SSEPU %g\n", cycles, outcome.last.sse, outcome.last.mse,
+                 outcome.last.ssepu);
 }
 
 }  // namespace
