@@ -66,7 +66,7 @@ export SOURCE_DATE_EPOCH=${SOURCE_DATE_EPOCH:-$(date +%s)}
 
 log "1. teacher: $patterns patterns ($split learning, the rest generalisation)"
 "$tools/ode-teacher" --patterns "$patterns" --split "$split" -o "$out/learn.pat" --test "$out/gen.pat" \
-  --summary "$out/teacher.tsv" 2> "$out/teacher.log"
+  --summary "$out/teacher.tsv" --settings "$out/teacher_settings.tsv" 2> "$out/teacher.log"
 "$tools/ode-teacher" --patterns "$split" --input-noise "$input_noise" -o "$out/learn_noise.pat" 2> "$out/teacher_noise.log"
 
 log "2. the untrained net: Elman 16-10-12, TanH hidden, IdentityPlusBias outputs"
@@ -86,10 +86,19 @@ done | xargs -P "$jobs" -n 2 sh -c '
     --save-every '"$save_every"' --save-pattern "$dir/ckpt_%04d.net" -o "$dir/best.net" --log "$dir/log.tsv" --quiet
 ' sh
 
+# The value of column NAME in the rows of TSV FILE where column KEY equals VALUE.
+column_where() {  # FILE NAME KEY VALUE
+  awk -F'\t' -v name="$2" -v key="$3" -v value="$4" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    $c[key] == value { print $c[name] }' "$1"
+}
+
 log "4. walk-based selection over the checkpoints ($checkpoint_walk s walks) and the final walks ($walk s)"
 for dir in "$out"/runs/*; do
   "$tools/ode-runner" "$dir"/ckpt_*.net --duration "$checkpoint_walk" --context-init 0.2 \
-    --best "$dir/selected.net" --summary "$dir/checkpoints.tsv" 2> "$dir/checkpoints.log" || true
+    --selection "$dir/selection.tsv" --summary "$dir/checkpoints.tsv" 2> "$dir/checkpoints.log"
+  # No selected checkpoint when every one fell: the best epoch's net stands in.
+  selected=$(column_where "$dir/selection.tsv" controller selected 1)
+  [ -z "$selected" ] || cp "$selected" "$dir/selected.net"
 done
 # The walk-selected checkpoint walks again only where it is not the best epoch's net.
 final_nets=()
@@ -110,8 +119,9 @@ awk -f "$here/lib/baselines.awk" "$out/learn.pat" "$out/gen.pat" | into "$out/ba
     walk_of() { awk -F'\t' -v net="$1" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
       $c["controller"] == net { printf "%s\t%s", $c["walks"], $c["distance_m"]; found = 1 }
       END { if (!found) printf "NA\tNA" }' "$out/final_walks.tsv"; }
-    selected=NA
-    [ -f "$dir/selected.net" ] && selected=$(sed -n 's/^best: .*ckpt_0*\([0-9]*\)\.net.*/\1/p' "$dir/checkpoints.log")
+    # The selected checkpoint's cycle, from its name ckpt_NNNN.net.
+    selected=$(column_where "$dir/selection.tsv" controller selected 1 | sed -n 's/.*ckpt_0*\([0-9][0-9]*\)\.net$/\1/p')
+    [ -n "$selected" ] || selected=NA
     selected_net=$dir/selected.net
     cmp -s "$selected_net" "$dir/best.net" && selected_net=$dir/best.net
     printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$kind" "$seed" "$errors" "$(walk_of "$dir/best.net")" "$selected" \
@@ -123,7 +133,9 @@ awk -f "$here/lib/baselines.awk" "$out/learn.pat" "$out/gen.pat" | into "$out/ba
 walker() { if [ -f "$1/selected.net" ]; then echo "$1/selected.net"; else echo "$1/best.net"; fi; }
 
 log "6. figures"
-best_run=$(awk -F'\t' 'NR > 1 && $1 == "paper" && $9 == 1 && (best == "" || $10 > d) { best = $1 "-" $2; d = $10 }
+best_run=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  $c["kind"] == "paper" && $c["selected_walks"] == 1 && (best == "" || $c["selected_distance_m"] > d) {
+    best = $c["kind"] "-" $c["seed"]; d = $c["selected_distance_m"] }
   END { print best }' "$out/table5.tsv")
 [ -n "$best_run" ] || best_run=paper-$(echo $seeds | cut -d' ' -f1)
 shown_net=$(walker "$out/runs/$best_run")

@@ -13,6 +13,7 @@
 #include "lib/cli/tool.h"
 #include "lib/control/gait_io.h"
 #include "lib/control/net_gait_controller.h"
+#include "lib/control/selection.h"
 #include "lib/control/trials.h"
 #include "lib/control/walk_setup.h"
 #include "lib/elman/files.h"
@@ -44,19 +45,12 @@ struct NetFile {
   std::string text;
 };
 
-struct Row {
-  std::string controller;
-  int trials = 0, falls = 0, walks = 0;
-  double distance_sum = 0, min_distance = 1e300, max_distance = -1e300;
-  double rms_sum = 0, period_sum = 0;
-};
-
-void print_table(const std::vector<Row>& rows, double reference, std::ostream& out) {
+void print_table(const std::vector<control::ControllerStats>& rows, double reference, std::ostream& out) {
   char line[512];
   std::snprintf(line, sizeof line, "%-28s %6s %6s %6s %10s %10s %10s %8s %9s\n", "controller", "trials", "falls",
                 "walks", "mean_m", "min_m", "max_m", "period_s", "phase_rms");
   out << line;
-  for (const Row& r : rows) {
+  for (const control::ControllerStats& r : rows) {
     std::snprintf(line, sizeof line, "%-28s %6d %6d %6d %10.3f %10.3f %10.3f %8.3f %9.2f\n", r.controller.c_str(),
                   r.trials, r.falls, r.walks, r.distance_sum / r.trials, r.min_distance, r.max_distance,
                   r.period_sum / r.trials, r.rms_sum / r.trials);
@@ -129,21 +123,7 @@ void run(const po::variables_map& vm) {
   const double reference = is_reference ? results.front().summary.distance : reference_walk.get();
   control::set_reference(results, reference);
 
-  std::vector<Row> rows;
-  std::map<std::string, std::size_t> row_of;
-  for (const control::TrialResult& r : results) {
-    auto [it, fresh] = row_of.emplace(r.controller + "#" + std::to_string(r.spec.net), rows.size());
-    if (fresh) rows.push_back({r.controller});
-    Row& row = rows[it->second];
-    ++row.trials;
-    row.falls += r.summary.fell;
-    row.walks += r.walks();
-    row.distance_sum += r.summary.distance;
-    row.min_distance = std::min(row.min_distance, r.summary.distance);
-    row.max_distance = std::max(row.max_distance, r.summary.distance);
-    row.rms_sum += r.phase_rms.all_deg;
-    row.period_sum += r.summary.gait_period;
-  }
+  const std::vector<control::ControllerStats> rows = control::summarise(results);
   if (results.size() == 1) {
     const control::TrialResult& r = results.front();
     std::cerr << r.controller << ":\n" << robot::summary_text(r.summary);
@@ -161,18 +141,13 @@ void run(const po::variables_map& vm) {
     cli::write_output(vm["summary"].as<std::string>(), tsv);
   }
   if (options.record) cli::write_output(vm["record"].as<std::string>(), results.front().trajectory);
+  if (vm.count("selection")) cli::write_output(vm["selection"].as<std::string>(), control::selection_tsv(rows));
   if (vm.count("best")) {
-    // The net whose trials all stay up and that walks farthest on average.
-    int best = -1;
-    double best_distance = -1e300;
-    for (std::size_t i = 0; i < rows.size(); ++i)
-      if (rows[i].falls == 0 && rows[i].distance_sum / rows[i].trials > best_distance) {
-        best = static_cast<int>(i);
-        best_distance = rows[i].distance_sum / rows[i].trials;
-      }
+    const int best = control::select_best(rows);
     if (best < 0) throw std::runtime_error("--best: every net fell; nothing written");
-    std::fprintf(stderr, "best: %s (%.3f m)\n", net_files[best].path.c_str(), best_distance);
-    cli::write_output(vm["best"].as<std::string>(), net_files[best].text);
+    const NetFile& chosen = net_files[rows[best].net];
+    std::fprintf(stderr, "best: %s (%.3f m)\n", chosen.path.c_str(), rows[best].mean_distance());
+    cli::write_output(vm["best"].as<std::string>(), chosen.text);
   }
 }
 
@@ -192,6 +167,8 @@ int main(int argc, char** argv) {
     ("summary", po::value<std::string>(), "TSV, one row per trial (- = stdout)")
     ("record", po::value<std::string>(), "full trajectory TSV of the walk (one walk only)")
     ("best", po::value<std::string>(), "write the net that walks farthest without falling here")
+    ("selection", po::value<std::string>(), "TSV, one row per controller: trials, falls, walks, mean/min/max "
+                                            "distance, selected (1 for --best's choice; none when all fell)")
     ("threads", po::value<int>()->default_value(0), "parallel walks (0 = one per core)");
   // clang-format on
   control::add_walk_options(options);

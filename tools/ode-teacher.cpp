@@ -41,8 +41,10 @@ void run(const cli::po::variables_map& vm) {
   if (n < 1) throw cli::UsageError("--patterns must be at least 1");
   if (has_test && (split < 1 || split >= n))
     throw cli::UsageError("--split must leave patterns for both -o and --test (1 <= K < N)");
-  if (vm.count("summary") && vm["summary"].as<std::string>() == "-" && output == "-")
-    throw cli::UsageError("-o and --summary cannot both be stdout");
+  int to_stdout = 0;
+  for (const char* o : {"output", "test", "summary", "settings", "log-trajectory"})
+    if (vm.count(o) && vm[o].as<std::string>() == "-") ++to_stdout;
+  if (to_stdout > 1) throw cli::UsageError("only one of -o, --test, --summary, --settings, --log-trajectory can be stdout");
   const double noise = vm["input-noise"].as<double>();
   if (!(noise >= 0)) throw cli::UsageError("--input-noise must not be negative");
 
@@ -71,6 +73,7 @@ void run(const cli::po::variables_map& vm) {
   cli::write_output(output, pattern_text(patterns.pattern_set(0, learn)));
   if (vm.count("log-trajectory")) cli::write_output(vm["log-trajectory"].as<std::string>(), trajectory.text());
   if (vm.count("summary")) cli::write_output(vm["summary"].as<std::string>(), summary_tsv(summary));
+  if (vm.count("settings")) cli::write_output(vm["settings"].as<std::string>(), control::walk_settings_tsv(vm));
 }
 
 }  // namespace
@@ -86,6 +89,7 @@ int main(int argc, char** argv) {
     ("test", po::value<std::string>(), "generalisation pattern file")
     ("log-trajectory", po::value<std::string>(), "full trajectory TSV per control step (see ode-runner --help)")
     ("summary", po::value<std::string>(), "walk summary TSV (- = stdout); always also on stderr")
+    ("settings", po::value<std::string>(), "the walk options used, TSV \"option value\" (lengths in cm as given)")
     ("input-noise", po::value<double>()->default_value(0), "Gaussian SD (deg) on the angles written as inputs");
   // clang-format on
   control::add_walk_options(options);

@@ -121,4 +121,21 @@ WalkSetup walk_setup(const po::variables_map& vm) {
   return setup;
 }
 
+std::string walk_settings_tsv(const po::variables_map& vm) {
+  std::string tsv = "option\tvalue\n";
+  auto row = [&tsv](const std::string& name, const std::string& value) { tsv += name + "\t" + value + "\n"; };
+  row("seed", std::to_string(vm["seed"].as<std::uint64_t>()));
+  for (const char* name : {"gait", "ik", "solver"}) row(name, vm[name].as<std::string>());
+  for (const char* name : {"phases", "push"})
+    if (vm.count(name)) row(name, vm[name].as<std::string>());
+  row("ik-table", vm.count("ik-table") ? "1" : "0");
+  for (const NumberOption& o : kNumbers) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", vm[o.name].as<double>());
+    row(o.name, text);
+  }
+  for (const CountOption& o : kCounts) row(o.name, std::to_string(vm[o.name].as<int>()));
+  return tsv;
+}
+
 }  // namespace control

@@ -28,6 +28,10 @@ void add_walk_options(cli::po::options_description& options);
 // and std::invalid_argument (from the library) for an impossible gait.
 WalkSetup walk_setup(const cli::po::variables_map& vm);
 
+// The walk options as given, in their options' units: a TSV "option value",
+// one row each (for reports and for repeating a run).
+std::string walk_settings_tsv(const cli::po::variables_map& vm);
+
 // "IMPULSE[@TIME]" (N·s, s) into `disturbances`; throws cli::UsageError.
 void parse_push(const std::string& text, Disturbances& disturbances);
 

@@ -12,7 +12,8 @@ set -euo pipefail
 out=$1 film=$2 best=$3
 here=$(cd "$(dirname "$0")" && pwd)
 fig=$out/figures
-copy_level=$(awk -F'\t' 'NR == 1 { print $2 }' "$out/baselines.tsv")
+copy_level=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  NR == 2 { print $c["copy_inputs_mse"] }' "$out/baselines.tsv")  # the learning set's
 
 plot() {  # $1 = name, $2 = gnuplot commands (after terminal and output are set), $3 = size
   local name=$1 body=$2 size=${3:-1200,700}

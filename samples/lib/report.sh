@@ -3,6 +3,9 @@
 set -euo pipefail
 out=$1 best=$2
 col() { awk -F'\t' -v name="$2" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } NR == 2 { print $c[name] }' "$1"; }
+# The teacher's walk options as ode-teacher --settings wrote them.
+setting() { awk -F'\t' -v name="$1" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  $c["option"] == name { print $c["value"] }' "$out/teacher_settings.tsv"; }
 cat <<MD
 # Neural gait control, reproduced
 
@@ -11,7 +14,7 @@ below was measured in this run (files in this folder).
 
 ## The teacher
 
-The half-ellipse gait (T = 4 s, l = 15 cm, h = 8.5 cm, trot) with Powell IK and the
+The half-ellipse gait (T = $(setting period) s, l = $(setting length) cm, h = $(setting height) cm, $(setting gait)) with the `$(setting ik)` leg IK and the
 motor law of Eq. 5, walked $(col "$out/teacher.tsv" sim_seconds) s in ODE:
 $(col "$out/teacher.tsv" distance_m) m toward the head, lateral drift $(col "$out/teacher.tsv" lateral_drift_m) m,
 max roll $(col "$out/teacher.tsv" max_roll_deg)°, max pitch $(col "$out/teacher.tsv" max_pitch_deg)°,

@@ -6,9 +6,10 @@
 # (computed before that cycle's update); for the last cycle, where there is no
 # next one, it is that cycle's own error (weights one update earlier).
 BEGIN { FS = "\t" }
-NR > 1 {
-  mse[$1] = $3; last = $1
-  if ($5 != "" && (best == "" || $5 + 0 < best_sse)) { best = $1; best_sse = $5 + 0; best_gen = $6 }
+NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+{
+  cycle = $c["cycle"]; mse[cycle] = $c["MSE"]; sse = $c["test_SSE"]
+  if (sse != "" && (best == "" || sse + 0 < best_sse)) { best = cycle; best_sse = sse + 0; best_gen = $c["test_MSE"] }
 }
 END {
   learn = (best + 1 in mse) ? mse[best + 1] : mse[best]

@@ -149,8 +149,10 @@ TEST_F(PaperPipeline, JointAngleAndFootfallPlotsShowTheRecordedWalks) {
 TEST_F(PaperPipeline, TableFiveCarriesTheReferenceLevels) {
   ASSERT_EQ(exit_code, 0) << output;
   const std::string table = read_file(out_dir + "/table5.md");
-  const std::vector<double> baselines = numbers(read_file(out_dir + "/baselines.tsv").substr(
-      read_file(out_dir + "/baselines.tsv").find('\t')));
+  const std::string levels = read_file(out_dir + "/baselines.tsv");
+  ASSERT_EQ(levels.rfind("file\tcopy_inputs_mse\tmean_outputs_mse\n", 0), 0u) << levels;
+  const std::string learn_row = levels.substr(levels.find('\n') + 1);
+  const std::vector<double> baselines = numbers(learn_row.substr(learn_row.find('\t')));
   ASSERT_GE(baselines.size(), 2u);
   EXPECT_GT(baselines[0], 0.0);         // copying the inputs is not perfect
   EXPECT_GT(baselines[1], baselines[0]);  // and far better than predicting the mean

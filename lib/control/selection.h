@@ -1,0 +1,32 @@
+#pragma once
+// Trials summed up per controller, and the choice of the best net among
+// them (ode-runner --best and --selection; paper.sh's walk-based model
+// selection reads the selection table).
+#include <string>
+#include <vector>
+
+#include "lib/control/trials.h"
+
+namespace control {
+
+struct ControllerStats {
+  std::string controller;  // "ellipse" or the net's name
+  int net = -1;            // index into the nets, -1 for the teacher
+  int trials = 0, falls = 0, walks = 0;
+  double distance_sum = 0, min_distance = 1e300, max_distance = -1e300;
+  double rms_sum = 0, period_sum = 0;
+  double mean_distance() const { return distance_sum / trials; }
+};
+
+// One entry per controller, in the order the results first name them.
+std::vector<ControllerStats> summarise(const std::vector<TrialResult>& results);
+
+// The net none of whose trials fell that walked farthest on average (the
+// first of equals): an index into `stats`, or -1 when every net fell.
+int select_best(const std::vector<ControllerStats>& stats);
+
+// TSV: controller, trials, falls, walks, mean/min/max distance (m) and
+// selected (1 for select_best's choice, else 0).
+std::string selection_tsv(const std::vector<ControllerStats>& stats);
+
+}  // namespace control
