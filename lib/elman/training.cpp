@@ -160,6 +160,12 @@ Trainer Trainer::reference(LearnSpec spec) {
   return t;
 }
 
+Trainer Trainer::limited(LearnSpec spec, bool fast, batch::Path limit) {
+  Trainer t(std::move(spec), fast);
+  t.limit_ = limit;
+  return t;
+}
+
 void Trainer::prepare(const ElmanNetwork& net, const PatternData& patterns) {
   const size_t n = static_cast<size_t>(net.parameter_count());
   if (g_.size() != n) {
@@ -193,7 +199,8 @@ float Trainer::train_cycle(ElmanNetwork& net, NetState& state, const PatternData
 float Trainer::gradient(const ElmanNetwork& net, NetState& state, const PatternData& patterns, bool quickprop,
                         float dmax, float teacher) {
   if (!reference_ && BatchGradient::applies(net)) {
-    if (!batch_) batch_ = std::make_shared<BatchGradient>(fast_);
+    if (!batch_)
+      batch_ = limit_ ? std::make_shared<BatchGradient>(fast_, *limit_) : std::make_shared<BatchGradient>(fast_);
     return batch_->run(net, state, patterns, quickprop, dmax, g_);
   }
   reset_contexts(net, state);

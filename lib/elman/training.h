@@ -2,6 +2,7 @@
 // SNNS's JE_ learning and test functions (shared/snns/ELMAN.md §3-§7, §11):
 // JE_Rprop, JE_BP, JE_BP_Momentum, JE_Quickprop, one call = one cycle.
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -12,6 +13,9 @@
 namespace elman {
 
 class BatchGradient;
+namespace batch {
+enum class Path : int;  // batch_plan.h
+}
 
 // Fixed-size patterns as flat float arrays, in file order.
 struct PatternData {
@@ -117,6 +121,9 @@ class Trainer {
   // Always the plain per-pattern loop of ELMAN.md (what the batched exact
   // engine must agree with bit for bit); for checking.
   static Trainer reference(LearnSpec spec);
+  // The batched engine with its executors up to `limit` only (batch_plan.h),
+  // for checking each of them against reference().
+  static Trainer limited(LearnSpec spec, bool fast, batch::Path limit);
 
   // One trainNet(): one cycle over all patterns in file order. Returns SSE.
   float train_cycle(ElmanNetwork& net, NetState& state, const PatternData& patterns);
@@ -144,6 +151,7 @@ class Trainer {
   std::vector<float> g_, s_, delta_, prev_;
   std::vector<float> acc_, saved_;
   std::shared_ptr<BatchGradient> batch_;  // the gradient of JE_Rprop/JE_Quickprop for Elman nets
+  std::optional<batch::Path> limit_;       // for batch_, when limited()
 };
 
 // Sections 3 and 4, exposed for the engines and the tests.
