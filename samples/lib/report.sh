@@ -14,7 +14,7 @@ below was measured in this run (files in this folder).
 
 ## The teacher
 
-The half-ellipse gait (T = $(setting period) s, l = $(setting length) cm, h = $(setting height) cm, $(setting gait)) with the `$(setting ik)` leg IK and the
+The half-ellipse gait (T = $(setting period) s, l = $(setting length) cm, h = $(setting height) cm, $(setting gait)) with the \`$(setting ik)\` leg IK and the
 motor law of Eq. 5, walked $(col "$out/teacher.tsv" sim_seconds) s in ODE:
 $(col "$out/teacher.tsv" distance_m) m toward the head, lateral drift $(col "$out/teacher.tsv" lateral_drift_m) m,
 max roll $(col "$out/teacher.tsv" max_roll_deg)°, max pitch $(col "$out/teacher.tsv" max_pitch_deg)°,

@@ -95,6 +95,8 @@ TEST_F(PaperPipeline, RunsEveryStepAndWritesTheReport) {
     expect_svg(out_dir + "/figures/" + figure + ".svg");
   }
   EXPECT_NE(report.find("**0.0106 ± 0.0016**"), std::string::npos);
+  // The teacher's parameters come from ode-teacher --settings (the defaults here).
+  EXPECT_NE(report.find("(T = 4 s, l = 15 cm, h = 8.5 cm, trot) with the `powell` leg IK"), std::string::npos);
   EXPECT_NE(report.find("| push 5 N s |"), std::string::npos);
   EXPECT_NE(output.find(out_dir + "/report.md"), std::string::npos);  // it says where the report is
 }
