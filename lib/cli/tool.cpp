@@ -1,5 +1,6 @@
 #include "lib/cli/tool.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -45,6 +46,39 @@ std::vector<std::string> number_lists_attached(int argc, char** argv, const po::
   return args;
 }
 
+po::variables_map parse(const std::vector<std::string>& args, const po::options_description& options,
+                        const po::positional_options_description& positional) {
+  po::variables_map vm;
+  po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end()))
+                .options(options)
+                .positional(positional)
+                .run(),
+            vm);
+  return vm;
+}
+
+// Boost.Program_options loops forever building the message of an error whose
+// offending text holds one of its placeholders ("--cycles=%value%"), so such
+// an error is described from the arguments with every '%' shown as '?'.
+std::string parse_error_text(const po::error& error, std::vector<std::string> args,
+                             const po::options_description& options,
+                             const po::positional_options_description& positional) {
+  bool percent = false;
+  for (std::string& a : args)
+    if (a.find('%') != std::string::npos) {
+      percent = true;
+      std::replace(a.begin(), a.end(), '%', '?');
+    }
+  if (!percent) return error.what();
+  try {
+    po::variables_map vm = parse(args, options, positional);
+    po::notify(vm);
+  } catch (const po::error& again) {
+    return again.what();
+  }
+  return "bad command line";
+}
+
 }  // namespace
 
 double parse_number(const std::string& text, const std::string& option) {
@@ -68,14 +102,9 @@ int run_tool(const ToolInfo& info, int argc, char** argv, po::options_descriptio
       ("version", "print the version and exit");
   install_interrupt_handlers();
   StdoutCapture capture;
+  const std::vector<std::string> args = number_lists_attached(argc, argv, options);
   try {
-    po::variables_map vm;
-    const std::vector<std::string> args = number_lists_attached(argc, argv, options);
-    po::store(po::command_line_parser(std::vector<std::string>(args.begin() + 1, args.end()))
-                  .options(options)
-                  .positional(positional)
-                  .run(),
-              vm);
+    po::variables_map vm = parse(args, options, positional);
     if (vm.count("help")) {
       std::cout << "Usage: " << info.usage << "\n\n" << info.summary << "\n\n" << options;
       if (*info.details) std::cout << "\n" << info.details;
@@ -91,7 +120,8 @@ int run_tool(const ToolInfo& info, int argc, char** argv, po::options_descriptio
     std::cerr << info.name << ": " << e.what() << "\n";
     die_by_signal(e.signal_number());
   } catch (const po::error& e) {
-    std::cerr << info.name << ": " << e.what() << " (see " << info.name << " --help)\n";
+    std::cerr << info.name << ": " << parse_error_text(e, args, options, positional) << " (see " << info.name
+              << " --help)\n";
   } catch (const UsageError& e) {
     std::cerr << info.name << ": " << e.what() << " (see " << info.name << " --help)\n";
   } catch (const snns::FileError& e) {
