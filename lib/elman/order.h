@@ -7,7 +7,7 @@
 
 #include "formats/result_file.h"
 #include "lib/elman/network.h"
-#include "lib/elman/training.h"
+#include "lib/elman/pattern_data.h"
 
 namespace elman {
 

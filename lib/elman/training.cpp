@@ -7,44 +7,6 @@
 
 namespace elman {
 
-PatternData PatternData::from_set(const snns::PatternSet& set, const std::string& name) {
-  if (!set.max_input_dims.empty() || !set.max_output_dims.empty())
-    throw std::runtime_error(name + ": variable-size patterns are not supported by the JE_ functions");
-  PatternData data;
-  data.inputs = set.input_units;
-  data.outputs = set.output_units;
-  data.count = static_cast<int>(set.patterns.size());
-  data.input.reserve(static_cast<size_t>(data.count) * data.inputs);
-  data.target.reserve(static_cast<size_t>(data.count) * data.outputs);
-  for (int p = 0; p < data.count; ++p) {
-    const snns::Pattern& pattern = set.patterns[p];
-    if (static_cast<int>(pattern.input.size()) != data.inputs ||
-        static_cast<int>(pattern.output.size()) != data.outputs)
-      throw std::runtime_error(name + ": pattern " + std::to_string(p + 1) + " does not have " +
-                               std::to_string(data.inputs) + " inputs and " + std::to_string(data.outputs) +
-                               " outputs");
-    for (float v : pattern.input)
-      if (!std::isfinite(v))
-        throw std::runtime_error(name + ": pattern " + std::to_string(p + 1) + ": input value is not a finite number");
-    for (float v : pattern.output)
-      if (!std::isfinite(v))
-        throw std::runtime_error(name + ": pattern " + std::to_string(p + 1) + ": output value is not a finite number");
-    data.input.insert(data.input.end(), pattern.input.begin(), pattern.input.end());
-    data.target.insert(data.target.end(), pattern.output.begin(), pattern.output.end());
-  }
-  return data;
-}
-
-void check_fits(const ElmanNetwork& net, const PatternData& patterns, const std::string& name) {
-  if (patterns.inputs != static_cast<int>(net.inputs.size()) ||
-      patterns.outputs != static_cast<int>(net.outputs.size()))
-    throw std::runtime_error(name + ": patterns have " + std::to_string(patterns.inputs) + " inputs and " +
-                             std::to_string(patterns.outputs) + " outputs, the net has " +
-                             std::to_string(net.inputs.size()) + " input and " + std::to_string(net.outputs.size()) +
-                             " output units");
-  if (patterns.count == 0) throw std::runtime_error(name + ": no patterns");
-}
-
 Errors Errors::of(float sse, int patterns, int output_units) {
   Errors e;
   // batchman keeps the three as floats (the quotients are float divisions).
@@ -153,6 +115,9 @@ void update_contexts(const ElmanNetwork& net, NetState& state, const float* targ
 }
 
 Trainer::Trainer(LearnSpec spec, bool fast) : spec_(std::move(spec)), fast_(fast) {}
+Trainer::Trainer(Trainer&&) noexcept = default;
+Trainer& Trainer::operator=(Trainer&&) noexcept = default;
+Trainer::~Trainer() = default;
 
 Trainer Trainer::reference(LearnSpec spec) {
   Trainer t(std::move(spec));
@@ -168,12 +133,12 @@ Trainer Trainer::limited(LearnSpec spec, bool fast, batch::Path limit) {
 
 void Trainer::prepare(const ElmanNetwork& net, const PatternData& patterns) {
   const size_t n = static_cast<size_t>(net.parameter_count());
-  if (g_.size() != n) {
+  if (slope_.size() != n) {
     // SNNS creates units and links with all learning state 0.
-    g_.assign(n, 0.0f);
-    s_.assign(n, 0.0f);
-    delta_.assign(n, 0.0f);
-    prev_.assign(n, 0.0f);
+    slope_.assign(n, 0.0f);
+    previous_change_.assign(n, 0.0f);
+    update_value_.assign(n, 0.0f);
+    previous_slope_.assign(n, 0.0f);
   }
   acc_.assign(net.unit_count, 0.0f);
   saved_.assign(net.outputs.size(), 0.0f);
@@ -195,17 +160,17 @@ float Trainer::train_cycle(ElmanNetwork& net, NetState& state, const PatternData
   return e;
 }
 
-// Sections 5.3/5.4: per pattern forward, slopes into g_, context update.
+// Sections 5.3/5.4: per pattern forward, slopes into slope_, context update.
 float Trainer::gradient(const ElmanNetwork& net, NetState& state, const PatternData& patterns, bool quickprop,
                         float dmax, float teacher) {
   if (!reference_ && BatchGradient::applies(net)) {
     if (!batch_)
-      batch_ = limit_ ? std::make_shared<BatchGradient>(fast_, *limit_) : std::make_shared<BatchGradient>(fast_);
-    return batch_->run(net, state, patterns, quickprop, dmax, g_);
+      batch_ = limit_ ? std::make_unique<BatchGradient>(fast_, *limit_) : std::make_unique<BatchGradient>(fast_);
+    return batch_->run(net, state, patterns, quickprop, dmax, slope_);
   }
   reset_contexts(net, state);
-  float* g = g_.data();
-  float* gl = g_.data() + net.unit_count;
+  float* g = slope_.data();
+  float* gl = slope_.data() + net.unit_count;
   float* acc = acc_.data();
   float error = 0.0f;
   for (int p = 0; p < patterns.count; ++p) {
@@ -254,18 +219,18 @@ float Trainer::cycle_rprop(ElmanNetwork& net, NetState& state, const PatternData
   const float lambda =
       o.decay_exponent == 0.0f ? 0.0f : static_cast<float>(std::pow(10.0, -static_cast<double>(o.decay_exponent)));
   if (needs_init_) {
-    std::fill(delta_.begin(), delta_.end(), delta0);
-    std::fill(s_.begin(), s_.end(), 0.0f);
-    std::fill(g_.begin(), g_.end(), 0.0f);
+    std::fill(update_value_.begin(), update_value_.end(), delta0);
+    std::fill(previous_change_.begin(), previous_change_.end(), 0.0f);
+    std::fill(slope_.begin(), slope_.end(), 0.0f);
   }
   const float error = gradient(net, state, patterns, false, -1.0f, spec_.teacher_forcing());
   auto update_unit_params = [&](int u) {
     const bool fixed = net.special[u] != 0;
-    float step = rprop_step(net.bias[u], g_[u], s_[u], delta_[u], lambda, delta_max);
+    float step = rprop_step(net.bias[u], slope_[u], previous_change_[u], update_value_[u], lambda, delta_max);
     if (!fixed) net.bias[u] = net.bias[u] + step;
     for (int l = net.link_begin[u]; l < net.link_begin[u + 1]; ++l) {
       const size_t i = static_cast<size_t>(net.unit_count + l);
-      step = rprop_step(net.weight[l], g_[i], s_[i], delta_[i], lambda, delta_max);
+      step = rprop_step(net.weight[l], slope_[i], previous_change_[i], update_value_[i], lambda, delta_max);
       if (!fixed) net.weight[l] = net.weight[l] + step;
     }
   };
@@ -277,25 +242,25 @@ float Trainer::cycle_rprop(ElmanNetwork& net, NetState& state, const PatternData
 float Trainer::cycle_quickprop(ElmanNetwork& net, NetState& state, const PatternData& patterns,
                                const QuickpropOptions& o) {
   if (needs_init_) {
-    std::fill(g_.begin(), g_.end(), 0.0f);
-    std::fill(prev_.begin(), prev_.end(), 0.0f);
-    std::fill(s_.begin(), s_.end(), 0.0f);
+    std::fill(slope_.begin(), slope_.end(), 0.0f);
+    std::fill(previous_slope_.begin(), previous_slope_.end(), 0.0f);
+    std::fill(previous_change_.begin(), previous_change_.end(), 0.0f);
   }
   const float error = gradient(net, state, patterns, true, o.dmax, spec_.teacher_forcing());
   const float shfac = static_cast<float>(static_cast<double>(o.mu) / (1.0 + static_cast<double>(o.mu)));
   auto update_unit_params = [&](int u) {
     if (net.special[u]) {
-      g_[u] = prev_[u] = s_[u] = 0.0f;
+      slope_[u] = previous_slope_[u] = previous_change_[u] = 0.0f;
       for (int l = net.link_begin[u]; l < net.link_begin[u + 1]; ++l) {
         const size_t i = static_cast<size_t>(net.unit_count + l);
-        g_[i] = prev_[i] = s_[i] = 0.0f;
+        slope_[i] = previous_slope_[i] = previous_change_[i] = 0.0f;
       }
       return;
     }
-    net.bias[u] = quickprop_step(net.bias[u], g_[u], prev_[u], s_[u], o, shfac);
+    net.bias[u] = quickprop_step(net.bias[u], slope_[u], previous_slope_[u], previous_change_[u], o, shfac);
     for (int l = net.link_begin[u]; l < net.link_begin[u + 1]; ++l) {
       const size_t i = static_cast<size_t>(net.unit_count + l);
-      net.weight[l] = quickprop_step(net.weight[l], g_[i], prev_[i], s_[i], o, shfac);
+      net.weight[l] = quickprop_step(net.weight[l], slope_[i], previous_slope_[i], previous_change_[i], o, shfac);
     }
   };
   for (int u : net.hidden) update_unit_params(u);
@@ -372,14 +337,14 @@ float online_cycle(ElmanNetwork& net, NetState& state, const PatternData& patter
 }  // namespace
 
 float Trainer::cycle_bp(ElmanNetwork& net, NetState& state, const PatternData& patterns, const BpOptions& o) {
-  return online_cycle(net, state, patterns, {o.eta, 0.0f, 0.0f, o.dmax, false}, spec_.teacher_forcing(), s_, acc_,
+  return online_cycle(net, state, patterns, {o.eta, 0.0f, 0.0f, o.dmax, false}, spec_.teacher_forcing(), previous_change_, acc_,
                       saved_);
 }
 
 float Trainer::cycle_momentum(ElmanNetwork& net, NetState& state, const PatternData& patterns,
                               const MomentumOptions& o) {
-  if (needs_init_) std::fill(s_.begin(), s_.end(), 0.0f);
-  return online_cycle(net, state, patterns, {o.eta, o.mu, o.flat_spot, o.dmax, true}, spec_.teacher_forcing(), s_,
+  if (needs_init_) std::fill(previous_change_.begin(), previous_change_.end(), 0.0f);
+  return online_cycle(net, state, patterns, {o.eta, o.mu, o.flat_spot, o.dmax, true}, spec_.teacher_forcing(), previous_change_,
                       acc_, saved_);
 }
 

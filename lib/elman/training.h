@@ -7,8 +7,8 @@
 #include <variant>
 #include <vector>
 
-#include "formats/pattern_file.h"
 #include "lib/elman/network.h"
+#include "lib/elman/pattern_data.h"
 
 namespace elman {
 
@@ -16,25 +16,6 @@ class BatchGradient;
 namespace batch {
 enum class Path : int;  // batch_plan.h
 }
-
-// Fixed-size patterns as flat float arrays, in file order.
-struct PatternData {
-  int inputs = 0;
-  int outputs = 0;
-  int count = 0;
-  std::vector<float> input;   // count × inputs
-  std::vector<float> target;  // count × outputs
-  const float* input_of(int p) const { return input.data() + static_cast<size_t>(p) * inputs; }
-  const float* target_of(int p) const { return target.data() + static_cast<size_t>(p) * outputs; }
-
-  // Rejects variable-size patterns and values that are not finite numbers.
-  // Throws std::runtime_error "NAME: what is wrong".
-  static PatternData from_set(const snns::PatternSet& set, const std::string& name);
-};
-
-// SNNS's -113/-43 checks: the net's input and output counts must match the
-// pattern sizes, and there must be patterns.
-void check_fits(const ElmanNetwork& net, const PatternData& patterns, const std::string& name);
 
 // batchman's SSE, MSE and SSEPU after trainNet()/testNet().
 struct Errors {
@@ -118,6 +99,9 @@ class Trainer {
   // fast: JE_Rprop and JE_Quickprop on Elman nets use reordered sums
   // (batch_gradient.h; not bit-identical to SNNS).
   explicit Trainer(LearnSpec spec, bool fast = false);
+  Trainer(Trainer&&) noexcept;
+  Trainer& operator=(Trainer&&) noexcept;
+  ~Trainer();
   // Always the plain per-pattern loop of ELMAN.md (what the batched exact
   // engine must agree with bit for bit); for checking.
   static Trainer reference(LearnSpec spec);
@@ -147,10 +131,16 @@ class Trainer {
   bool fast_;
   bool reference_ = false;
   bool needs_init_ = true;  // SNNS starts with "network initialised" and "function changed" set
-  // Per parameter (bias u -> u, link l -> unit_count + l).
-  std::vector<float> g_, s_, delta_, prev_;
+  // Per parameter (bias u -> u, link l -> unit_count + l), as SNNS keeps them
+  // on its links and units: the slope of this cycle; the parameter's previous
+  // change (Rprop's last step, undone on a sign change; Quickprop's previous
+  // step; BP_Momentum's previous change); Rprop's update values; Quickprop's
+  // previous slope.
+  std::vector<float> slope_, previous_change_, update_value_, previous_slope_;
   std::vector<float> acc_, saved_;
-  std::shared_ptr<BatchGradient> batch_;  // the gradient of JE_Rprop/JE_Quickprop for Elman nets
+  // The gradient of JE_Rprop/JE_Quickprop for Elman nets; it runs a thread of
+  // its own, so a Trainer is moved, never copied.
+  std::unique_ptr<BatchGradient> batch_;
   std::optional<batch::Path> limit_;       // for batch_, when limited()
 };
 
