@@ -103,8 +103,9 @@ TEST_F(Tools, TrainingIsRepeatableAndFromTheFileWithoutInit) {
 
 TEST_F(Tools, ResultRangeAndAppend) {
   const std::string res = dir + "/r.res";
-  auto r1 = run(tool_path("elman-test") + " --net " + dir + "/net.net --patterns " + dir + "/train.pat --res " + res +
-                " --start 3 --end 5 --include-target");
+  const long stamp = 1700000000;
+  auto r1 = run("SOURCE_DATE_EPOCH=" + std::to_string(stamp) + " " + tool_path("elman-test") + " --net " + dir +
+                "/net.net --patterns " + dir + "/train.pat --res " + res + " --start 3 --end 5 --include-target");
   ASSERT_EQ(r1.exit_code, 0) << r1.err;
   std::string once = read_file(res);
   EXPECT_NE(once.find("startpattern        : 3\nendpattern          : 5\n"), std::string::npos) << once;
@@ -113,8 +114,9 @@ TEST_F(Tools, ResultRangeAndAppend) {
   EXPECT_EQ(once.find("#2.1\n"), std::string::npos);
   EXPECT_NE(once.find("teaching output included\n"), std::string::npos);
   EXPECT_EQ(once.find("input patterns included\n"), std::string::npos);
-  auto r2 = run(tool_path("elman-test") + " --net " + dir + "/net.net --patterns " + dir + "/train.pat --res " + res +
-                " --start 3 --end 5 --include-target --append");
+  // The same clock for both, or a second boundary between them changes the "generated at" line.
+  auto r2 = run("SOURCE_DATE_EPOCH=" + std::to_string(stamp) + " " + tool_path("elman-test") + " --net " + dir +
+                "/net.net --patterns " + dir + "/train.pat --res " + res + " --start 3 --end 5 --include-target --append");
   ASSERT_EQ(r2.exit_code, 0) << r2.err;
   EXPECT_EQ(read_file(res), once + once.substr(0, once.size()));
   auto bad = run(tool_path("elman-test") + " --net " + dir + "/net.net --patterns " + dir + "/train.pat --res " + dir +
