@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
-#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,6 +15,7 @@
 
 #include "lib/cli/interrupt.h"
 #include "lib/cli/io.h"
+#include "cli/devices.h"
 #include "support/test_support.h"
 
 namespace {
@@ -52,19 +52,9 @@ class OutputFile : public ::testing::Test {
   void SetUp() override { dir = test_support::temp_dir(); }
   void TearDown() override { fs::remove_all(dir); }
 
-  // A character device node like the system's /dev/null (1,3) or /dev/full
-  // (1,7), in the test's folder; false where mknod is not allowed.
-  bool make_device(const std::string& name, unsigned minor) {
-    return mknod((dir + "/" + name).c_str(), S_IFCHR | 0666, makedev(1, minor)) == 0;
-  }
-
   std::string dir;
 };
 
-#define REQUIRE_DEVICE(name, minor)                                                      \
-  do {                                                                                   \
-    if (!make_device(name, minor)) GTEST_SKIP() << "mknod not allowed here (not root)"; \
-  } while (0)
 
 TEST_F(OutputFile, ANewFileGetsTheUsualModeAndNoTemporaryIsLeft) {
   const mode_t mask = umask(022);
@@ -119,7 +109,7 @@ TEST_F(OutputFile, ALinkLoopAFolderAndAMissingFolderAreErrors) {
 }
 
 TEST_F(OutputFile, ANullDeviceIsWrittenAndStaysADevice) {
-  REQUIRE_DEVICE("null", 3);
+  REQUIRE_DEVICE(dir, "null", cli_tests::kNullMinor);
   cli::write_output(dir + "/null", std::string(100000, 'x'));
   cli::append_output(dir + "/null", "more");
   EXPECT_TRUE(S_ISCHR(status_of(dir + "/null").st_mode));
@@ -127,7 +117,7 @@ TEST_F(OutputFile, ANullDeviceIsWrittenAndStaysADevice) {
 }
 
 TEST_F(OutputFile, AFullDeviceIsAnErrorAndStaysADevice) {
-  REQUIRE_DEVICE("full", 7);
+  REQUIRE_DEVICE(dir, "full", cli_tests::kFullMinor);
   EXPECT_EQ(error_of([&] { cli::write_output(dir + "/full", "data"); }),
             dir + "/full: write failed: No space left on device");
   EXPECT_TRUE(S_ISCHR(status_of(dir + "/full").st_mode));

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
-#include <sys/sysmacros.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -15,6 +14,7 @@
 #include <thread>
 #include <vector>
 
+#include "cli/devices.h"
 #include "support/test_support.h"
 
 namespace {
@@ -49,10 +49,6 @@ class ToolOutput : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir); }
 
-  bool make_device(const std::string& name, unsigned minor) {
-    return mknod((dir + "/" + name).c_str(), S_IFCHR | 0666, makedev(1, minor)) == 0;
-  }
-
   // Files in the test's folder other than the inputs.
   std::vector<std::string> outputs() const {
     std::vector<std::string> names;
@@ -67,13 +63,9 @@ class ToolOutput : public ::testing::Test {
   std::string dir;
 };
 
-#define REQUIRE_DEVICE(name, minor)                                                      \
-  do {                                                                                   \
-    if (!make_device(name, minor)) GTEST_SKIP() << "mknod not allowed here (not root)"; \
-  } while (0)
 
 TEST_F(ToolOutput, ANullDeviceAsOutputStaysACharacterDevice) {
-  REQUIRE_DEVICE("null", 3);
+  REQUIRE_DEVICE(dir, "null", cli_tests::kNullMinor);
   const auto r = run(tool_path("ode-teacher") + " --patterns 20 -o " + dir + "/null --summary " + dir + "/null");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(is_char_device(dir + "/null"));
@@ -81,7 +73,7 @@ TEST_F(ToolOutput, ANullDeviceAsOutputStaysACharacterDevice) {
 }
 
 TEST_F(ToolOutput, AFullDeviceAsOutputIsOneLineAndAFailure) {
-  REQUIRE_DEVICE("full", 7);
+  REQUIRE_DEVICE(dir, "full", cli_tests::kFullMinor);
   const auto r = run(tool_path("snns-fmt") + " " + dir + "/small.pat -o " + dir + "/full");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(r.err, "snns-fmt: " + dir + "/full: write failed: No space left on device\n");
@@ -90,7 +82,7 @@ TEST_F(ToolOutput, AFullDeviceAsOutputIsOneLineAndAFailure) {
 }
 
 TEST_F(ToolOutput, AFullStdoutIsOneLineAndAFailure) {
-  REQUIRE_DEVICE("full", 7);
+  REQUIRE_DEVICE(dir, "full", cli_tests::kFullMinor);
   for (const std::string& args : {" " + dir + "/small.pat", std::string(" --help"), std::string(" --version")}) {
     const auto r = run(tool_path("snns-fmt") + args + " > " + dir + "/full");
     EXPECT_EQ(r.exit_code, 1) << args;
