@@ -57,6 +57,20 @@ po::variables_map parse(const std::vector<std::string>& args, const po::options_
   return vm;
 }
 
+// Boost reads "nan" and "inf" as numbers; no option of the tools means them.
+void require_finite(const po::variables_map& vm) {
+  for (const auto& [name, entry] : vm) {
+    const boost::any& value = entry.value();
+    std::vector<double> numbers;
+    if (const auto* d = boost::any_cast<double>(&value)) numbers = {*d};
+    if (const auto* f = boost::any_cast<float>(&value)) numbers = {*f};
+    if (const auto* list = boost::any_cast<std::vector<float>>(&value)) numbers.assign(list->begin(), list->end());
+    if (const auto* list = boost::any_cast<std::vector<double>>(&value)) numbers = *list;
+    for (double x : numbers)
+      if (!std::isfinite(x)) throw UsageError("--" + name + ": not a finite number");
+  }
+}
+
 // Boost.Program_options loops forever building the message of an error whose
 // offending text holds one of its placeholders ("--cycles=%value%"), so such
 // an error is described from the arguments with every '%' shown as '?'.
@@ -82,14 +96,11 @@ std::string parse_error_text(const po::error& error, std::vector<std::string> ar
 }  // namespace
 
 double parse_number(const std::string& text, const std::string& option) {
-  std::size_t used = 0;
-  double value = 0;
-  try {
-    value = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(value))
+  // strtod, not std::stod: a value too small for a double (1e-310) is still
+  // the number it rounds to, where stod throws.
+  char* end = nullptr;
+  const double value = text.empty() ? 0 : std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value))
     throw UsageError(option + ": not a number (near \"" + text + "\")");
   return value;
 }
@@ -105,6 +116,7 @@ int run_tool(const ToolInfo& info, int argc, char** argv, po::options_descriptio
   const std::vector<std::string> args = number_lists_attached(argc, argv, options);
   try {
     po::variables_map vm = parse(args, options, positional);
+    require_finite(vm);
     if (vm.count("help")) {
       std::cout << "Usage: " << info.usage << "\n\n" << info.summary << "\n\n" << options;
       if (*info.details) std::cout << "\n" << info.details;

@@ -8,7 +8,6 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -62,20 +61,17 @@ class Silence {
 };
 
 // parse_number's contract, checked against strtod: a value only for a text
-// strtod reads whole (no NUL inside), and then strtod's finite value. Texts
-// that underflow (1e-310, 1e-400: strtod sets ERANGE) are refused today,
-// since std::stod throws on ERANGE; either outcome is let pass for them.
+// strtod reads whole (no NUL inside), and then strtod's finite value, also
+// where it underflows (1e-310, 1e-400).
 void check_parse_number(const std::string& text) {
   char* end = nullptr;
-  errno = 0;
   const double expected = std::strtod(text.c_str(), &end);
   const bool whole = !text.empty() && end == text.c_str() + text.size() && std::isfinite(expected);
-  const bool underflow = whole && errno == ERANGE;
   try {
     const double value = cli::parse_number(text, "--rate");
     if (!whole || value != expected) std::abort();
   } catch (const cli::UsageError&) {
-    if (whole && !underflow) std::abort();
+    if (whole) std::abort();
   }
 }
 
@@ -113,11 +109,6 @@ void body(const po::variables_map& vm) {
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string bytes(reinterpret_cast<const char*>(data), size);
   check_parse_number(bytes);
-  // Boost.Program_options 1.74's error::what() never returns when a token
-  // contains the placeholder it is substituted for (replace_token loops:
-  // "--cycles %value%" hangs every tool, via lib/cli/tool.cpp's catch of
-  // po::error). Reported; until run_tool avoids it, no '%' reaches it here.
-  if (bytes.find('%') != std::string::npos) return 0;
 
   std::vector<std::string> args{"options_fuzz"};
   size_t start = 0;
