@@ -198,14 +198,6 @@ void write_descriptor(int fd, std::string_view content, const std::string& name)
   write_all(fd, content, name);
 }
 
-std::string existing_content(const std::string& path, const std::string& name) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw failure(name, "cannot open", errno);
-  std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) throw failure(name, "cannot read", errno);
-  return old;
-}
-
 }  // namespace
 
 InputText read_input(const std::string& path) {
@@ -257,7 +249,7 @@ void append_output(const std::string& path, std::string_view content) {
   const Target target = resolve(path);
   switch (target.kind) {
     case Target::kReplace: {
-      std::string whole = target.existing ? existing_content(target.path, path) : std::string();
+      std::string whole = target.existing ? read_input(target.path).text : std::string();
       whole.append(content);
       return replace_file(target, whole, path);
     }
