@@ -289,8 +289,6 @@ void Simulation::step() {
   bumpers_ = {};
   body_contact_ = false;
   contact_points_ = 0;
-  char where[96];
-  std::snprintf(where, sizeof where, " at t = %.3f s (physics step %ld)", t + h, steps_ + 1);
   dSpaceCollide2(reinterpret_cast<dGeomID>(o.robot_space), reinterpret_cast<dGeomID>(o.floor_space), this,
                  &Simulation::near_callback);
   if (options_.solver == Solver::Step)
@@ -315,12 +313,17 @@ void Simulation::step() {
   check(o.body);
   for (const auto& leg : o.links)
     for (dBodyID b : leg) check(b);
-  if (!finite) throw SimulationError("simulation state is not finite" + std::string(where));
-  if (fastest > options_.max_speed || spin > options_.max_angular_speed) {
-    char text[128];
-    std::snprintf(text, sizeof text, "simulation diverged (speed %.3g m/s, spin %.3g rad/s)", fastest, spin);
-    throw SimulationError(text + std::string(where));
-  }
+  if (finite && fastest <= options_.max_speed && spin <= options_.max_angular_speed) return;
+  // The message is made only here: formatting it every step cost more than
+  // the check.
+  char text[192];
+  if (!finite)
+    std::snprintf(text, sizeof text, "simulation state is not finite at t = %.3f s (physics step %ld)", t + h, steps_);
+  else
+    std::snprintf(text, sizeof text,
+                  "simulation diverged (speed %.3g m/s, spin %.3g rad/s) at t = %.3f s (physics step %ld)", fastest,
+                  spin, t + h, steps_);
+  throw SimulationError(text);
 }
 
 Angles Simulation::joint_angles() const {
