@@ -1,6 +1,9 @@
 // Real-time factor of the teacher walk (1 s settle + 300 s gait by default)
 // for the default configuration and faster ones, with the gait change
-// (distance against the default) that each costs. Also the IK alone.
+// (distance against the default) that each costs. Also the IK alone. Every
+// configuration faster than the default breaks somewhere else: on rough
+// floors or after pushes the simulation diverges from 10 ms on, and fewer
+// contact points change survival (bench/physics_agreement.sh measures both).
 //   teacher_bench [--seconds S] [--repeat R] [--only TEXT]
 // (--only runs the configurations whose name contains TEXT, and the default
 // first as the reference.)
@@ -83,7 +86,11 @@ int main(int argc, char** argv) {
       {"1 contact, Powell", 1, IkMethod::Powell, 0.005, false},
       {"1 contact, Powell table", 1, IkMethod::Powell, 0.005, true},
       {"1 contact, analytic IK", 1, IkMethod::Analytic, 0.005, false},
+      {"4 contacts, Powell, 10 ms", 4, IkMethod::Powell, 0.010, false},
       {"4 contacts, Powell table, 10 ms", 4, IkMethod::Powell, 0.010, true},
+      {"2 contacts, Powell, 10 ms", 2, IkMethod::Powell, 0.010, false},
+      {"2 contacts, Powell, 12.5 ms", 2, IkMethod::Powell, 0.0125, false},
+      {"2 contacts, Powell, 16.7 ms", 2, IkMethod::Powell, 0.05 / 3, false},
       {"1 contact, Powell table, 10 ms", 1, IkMethod::Powell, 0.010, true},
   };
   std::printf("config\tdistance_m\tdistance_vs_default_pct\tlateral_drift_m\tmax_roll_deg\tfell\twall_s\trtf_wall\tcpu_s\trtf_cpu\n");
