@@ -28,3 +28,10 @@ if(BUILD_TESTING)
     message(FATAL_ERROR "GoogleTest not found: install the Debian package 'libgtest-dev'")
   endif()
 endif()
+
+# ONNX export: ONNX 1.12's generated protobuf classes and its checker.
+find_package(Protobuf QUIET)
+find_package(ONNX QUIET)
+if(NOT Protobuf_FOUND OR NOT ONNX_FOUND)
+  message(FATAL_ERROR "ONNX or protobuf not found: install the Debian packages 'libonnx-dev' and 'libprotobuf-dev'")
+endif()

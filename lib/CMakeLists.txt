@@ -22,3 +22,13 @@ target_link_libraries(robot PUBLIC PkgConfig::ODE Eigen3::Eigen Boost::boost Thr
 # options, trials with disturbances, phase-aligned comparison, trajectories.
 add_project_library(control)
 target_link_libraries(control PUBLIC robot elman cli)
+
+# Exporting a trained net: C source and ONNX. The C header carries the plugin
+# entry table's definition (export/export_entry.h) as text.
+add_project_library(export)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/export/export_entry.h EXPORT_ENTRY_TEXT)
+file(WRITE ${PROJECT_BINARY_DIR}/generated/export_entry_text.h.in
+     "#pragma once\n// Made by lib/CMakeLists.txt from lib/export/export_entry.h.\ninline constexpr const char* kExportEntryText = R\"entry(@EXPORT_ENTRY_TEXT@)entry\";\n")
+configure_file(${PROJECT_BINARY_DIR}/generated/export_entry_text.h.in ${PROJECT_BINARY_DIR}/generated/export_entry_text.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/export/export_entry.h)
+target_link_libraries(export PUBLIC elman snns_formats onnx)

@@ -17,6 +17,8 @@ using namespace elman;
 namespace po = cli::po;
 
 void run(const po::variables_map& vm) {
+  if (vm.count("res") && vm.count("outputs") && vm["res"].as<std::string>() == vm["outputs"].as<std::string>())
+    throw cli::UsageError("--res and --outputs name the same file");
   cli::InputText net_input = cli::read_input(vm["net"].as<std::string>());
   LoadedNet loaded = load_net(net_input.text, net_input.name);
   cli::InputText pattern_input = cli::read_input(vm["patterns"].as<std::string>());
@@ -32,7 +34,7 @@ void run(const po::variables_map& vm) {
   Trainer tester(spec);
   NetState state = net.loaded_state();
   Errors e = Errors::of(tester.test(net, state, patterns), patterns.count, static_cast<int>(net.outputs.size()));
-  if (vm.count("res")) {
+  if (vm.count("res") || vm.count("outputs")) {
     // saveResult continues from the file's state, or from the state the test left.
     if (!vm.count("res-after-test")) state = net.loaded_state();
     ResultOptions options;
@@ -41,13 +43,18 @@ void run(const po::variables_map& vm) {
     options.include_input = vm.count("include-input") != 0;
     options.include_target = vm.count("include-target") != 0;
     JeOrderState order = je_order_continue(net, state);
-    std::string text = snns::write_result_file(result_file(net, order, patterns, options), snns::generated_at_now());
-    if (vm.count("append")) cli::append_output(vm["res"].as<std::string>(), text);
-    else cli::write_output(vm["res"].as<std::string>(), text);
+    const snns::ResultFile result = result_file(net, order, patterns, options);
+    if (vm.count("res")) {
+      std::string text = snns::write_result_file(result, snns::generated_at_now());
+      if (vm.count("append")) cli::append_output(vm["res"].as<std::string>(), text);
+      else cli::write_output(vm["res"].as<std::string>(), text);
+    }
+    if (vm.count("outputs")) cli::write_output(vm["outputs"].as<std::string>(), outputs_tsv(result));
   }
-  // The errors go to stderr when the result file takes stdout.
-  const bool res_on_stdout = vm.count("res") && vm["res"].as<std::string>() == "-";
-  (res_on_stdout ? std::cerr : std::cout) << snns::printf_text("%g", e.sse) << ' ' << snns::printf_text("%g", e.mse)
+  // The errors go to stderr when a result or outputs file takes stdout.
+  const bool file_on_stdout = (vm.count("res") && vm["res"].as<std::string>() == "-") ||
+                              (vm.count("outputs") && vm["outputs"].as<std::string>() == "-");
+  (file_on_stdout ? std::cerr : std::cout) << snns::printf_text("%g", e.sse) << ' ' << snns::printf_text("%g", e.mse)
                                           << ' ' << snns::printf_text("%g", e.ssepu) << '\n';
 }
 
@@ -64,6 +71,8 @@ int main(int argc, char** argv) {
       ("include-target", "result file: include the teaching outputs")
       ("start", po::value<int>()->default_value(1), "result file: first pattern (1-based)")
       ("end", po::value<int>(), "result file: last pattern (default: the last)")
+      ("outputs", po::value<std::string>(), "write the output units' values as TSV, one row per pattern of the "
+       "result file's range, %.9g ('-' for stdout)")
       ("append", "append to the result file (with a new header, as SNNS)")
       ("context-act", po::value<float>(), "reset contexts to this activation instead of the file's act column")
       ("learn-func", po::value<std::string>()->default_value("JE_Rprop"), "use the test function of this JE_ function")

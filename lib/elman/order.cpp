@@ -3,6 +3,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "formats/number_text.h"
+
 namespace elman {
 
 JeOrderState je_order_start(const ElmanNetwork& net, std::optional<float> context_act) {
@@ -70,6 +72,18 @@ snns::ResultFile result_file(const ElmanNetwork& net, JeOrderState& state, const
     file.blocks.push_back(std::move(block));
   }
   return file;
+}
+
+std::string outputs_tsv(const snns::ResultFile& result) {
+  std::string text;
+  for (const snns::ResultBlock& block : result.blocks) {
+    for (size_t k = 0; k < block.output.size(); ++k) {
+      if (k) text += '\t';
+      text += snns::printf_text("%.9g", block.output[k]);
+    }
+    text += '\n';
+  }
+  return text;
 }
 
 }  // namespace elman

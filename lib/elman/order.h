@@ -3,6 +3,7 @@
 // update without context reset or teacher forcing, contexts updated
 // synchronously. Used for result files and by closed-loop controllers.
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "formats/result_file.h"
@@ -38,5 +39,10 @@ struct ResultOptions {
 // a bad range.
 snns::ResultFile result_file(const ElmanNetwork& net, JeOrderState& state, const PatternData& patterns,
                              const ResultOptions& options);
+
+// The output values of `result`, one TSV row per pattern, each "%.9g" (which
+// gives a float back exactly): what elman-test --outputs writes and what an
+// exported net is compared with.
+std::string outputs_tsv(const snns::ResultFile& result);
 
 }  // namespace elman

@@ -1,0 +1,53 @@
+#pragma once
+// One JE_Order step (lib/elman/order.cpp) spelled out for code generators:
+// which unit is computed when, and where each link's source value comes from
+// at that moment. Every exporter follows this plan, so the generated code
+// repeats the forward pass's operations in the forward pass's order.
+#include <string>
+#include <vector>
+
+#include "lib/elman/network.h"
+
+namespace netexport {
+
+struct Source {
+  enum class Kind { Input, Context, Computed, Constant };
+  Kind kind = Kind::Constant;
+  int index = 0;      // Input: input number; Context: context number; Computed: position in the plan
+  float value = 0;    // Constant: the unit's loaded output, which the step never changes
+  int unit = 0;       // 0-based source unit
+};
+
+struct PlannedLink {
+  Source source;
+  float weight = 0;
+};
+
+struct PlannedUnit {
+  int unit = 0;  // 0-based unit
+  elman::ActFunc act = elman::ActFunc::Identity;
+  elman::OutFunc out = elman::OutFunc::Identity;
+  float bias = 0;
+  std::vector<PlannedLink> links;  // in the forward pass's summation order
+};
+
+struct StepPlan {
+  int unit_count = 0;
+  std::vector<std::string> unit_names;   // as in the .net file, for comments
+  std::vector<elman::OutFunc> input_out;  // out function of each input unit
+  std::vector<int> input_units;
+  // Hidden units, then output units, in update order.
+  std::vector<PlannedUnit> computed;
+  std::vector<int> output_of;  // output k is computed[output_of[k]]
+  // Context units: their new activation from the values after `computed`;
+  // they are all updated together at the end of the step.
+  std::vector<PlannedUnit> contexts;
+  // Each context's output at reset: its out function of the file's activation.
+  std::vector<float> context_reset;
+};
+
+// Throws std::runtime_error "NAME: what is wrong" for a net that cannot be
+// exported: no context unit, or a weight, bias or activation that is not finite.
+StepPlan plan_step(const elman::ElmanNetwork& net, const std::vector<std::string>& unit_names, const std::string& name);
+
+}  // namespace netexport
