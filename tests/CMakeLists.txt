@@ -49,6 +49,19 @@ add_suite(robot unit LIBS robot elman cli TOOLS ode-teacher ode-runner)
 add_suite(robot_sim sim LIBS robot elman cli TOOLS ode-teacher ode-runner)
 add_suite(control unit LIBS control TOOLS ode-runner)
 add_suite(control_sim sim LIBS control TOOLS ode-runner ode-teacher elman-net elman-train)
+# elman-export: the C export against our forward pass (compiled by gcc and
+# clang at test time), the ONNX export in ONNX Runtime (onnxruntime-node from
+# npm, installed into the build folder by cmake/onnxruntime.cmake), and the
+# exported C as ode-runner's plugin.
+include(${PROJECT_SOURCE_DIR}/cmake/onnxruntime.cmake)
+add_library(export_test_support STATIC export_support/onnx_model.cpp)
+target_link_libraries(export_test_support PUBLIC test_support elman onnx)
+target_compile_definitions(export_test_support PUBLIC ORT_DIR="${ORT_DIR}")
+add_suite(export unit LIBS export_test_support TOOLS elman-export elman-net elman-test)
+add_suite(export_interop interop LIBS export_test_support TOOLS elman-export elman-test ode-teacher ode-runner)
+foreach(suite export_tests export_interop_tests)
+  add_dependencies(${suite} onnxruntime-node)
+endforeach()
 # pipeline: samples/paper.sh --reduced end to end, and its pictures.
 add_suite(pipeline pipeline WHOLE TOOLS ode-teacher elman-net elman-train elman-test ode-runner)
 add_suite(viewer sim WHOLE TOOLS ode-runner)

@@ -6,6 +6,7 @@
 #include <future>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "lib/cli/tool.h"
 #include "lib/control/gait_io.h"
 #include "lib/control/net_gait_controller.h"
+#include "lib/control/plugin_gait_controller.h"
 #include "lib/control/selection.h"
 #include "lib/control/trials.h"
 #include "lib/control/walk_setup.h"
@@ -29,6 +31,10 @@ const char* const kDetails =
     "of the net (contexts carry over), decodes the outputs into joint targets and\n"
     "holds them as motor targets for the control step. --margin must be the one\n"
     "the training patterns were made with.\n"
+    "The plugin controller: the same, with the net exported as C (elman-export\n"
+    "--format c --name NAME) and compiled into NAME.so, e.g.\n"
+    "cc -std=c99 -O2 -ffp-contract=off -shared -fPIC NAME.c -o NAME.so -lm;\n"
+    "it walks exactly as the .net does.\n"
     "A trial \"walks\" when it does not fall and covers at least 90% of the\n"
     "distance the teacher walks undisturbed under the same robot and gait\n"
     "options (run once for that reference). Trials use seeds S..S+N-1.\n"
@@ -75,19 +81,27 @@ void run(const po::variables_map& vm) {
       cli::InputText input = cli::read_input(path);
       net_files.push_back({input.name, std::move(input.text)});
     }
+  const std::vector<std::string> plugin_files =
+      vm.count("plugin") ? vm["plugin"].as<std::vector<std::string>>() : std::vector<std::string>{};
   std::string kind_name = vm.count("controller") ? vm["controller"].as<std::string>()
-                                                 : (net_files.empty() ? "ellipse" : "net");
-  if (kind_name != "net" && kind_name != "ellipse")
-    throw cli::UsageError("--controller must be net or ellipse (near \"" + kind_name + "\")");
-  const ControllerKind kind = kind_name == "net" ? ControllerKind::Net : ControllerKind::Teacher;
-  if (kind == ControllerKind::Net && net_files.empty()) throw cli::UsageError("--controller net needs --net FILE");
-  if (kind == ControllerKind::Teacher && !net_files.empty())
-    throw cli::UsageError("--net is for --controller net");
-  if (vm.count("best") && kind != ControllerKind::Net) throw cli::UsageError("--best needs --net files");
+                          : !net_files.empty()   ? "net"
+                          : !plugin_files.empty() ? "plugin"
+                                                  : "ellipse";
+  if (kind_name != "net" && kind_name != "plugin" && kind_name != "ellipse")
+    throw cli::UsageError("--controller must be net, plugin or ellipse (near \"" + kind_name + "\")");
+  const bool plugins = kind_name == "plugin";
+  const ControllerKind kind = kind_name == "ellipse" ? ControllerKind::Teacher : ControllerKind::Net;
+  if (kind_name == "net" && net_files.empty()) throw cli::UsageError("--controller net needs --net FILE");
+  if (plugins && plugin_files.empty()) throw cli::UsageError("--controller plugin needs --plugin FILE.so");
+  if (kind_name != "net" && !net_files.empty()) throw cli::UsageError("--net is for --controller net");
+  if (!plugins && !plugin_files.empty()) throw cli::UsageError("--plugin is for --controller plugin");
+  if (vm.count("best") && kind_name != "net") throw cli::UsageError("--best needs --net files");
 
   control::TrialOptions options;
   const std::string context = vm["context-init"].as<std::string>();
   if (context != "file") options.context_init = static_cast<float>(cli::parse_number(context, "--context-init"));
+  if (plugins && options.context_init)
+    throw cli::UsageError("--context-init: a plugin starts from the contexts it was exported with");
   setup.disturbances.sensor_noise_deg = vm["sensor-noise"].as<double>();
   if (!(setup.disturbances.sensor_noise_deg >= 0)) throw cli::UsageError("--sensor-noise must not be negative");
   options.threads = vm["threads"].as<int>();
@@ -96,8 +110,9 @@ void run(const po::variables_map& vm) {
   for (const NetFile& f : net_files) {
     elman::LoadedNet loaded = elman::load_net(f.text, f.path);
     control::check_gait_net(loaded.net, f.path);
-    nets.push_back({f.path, std::move(loaded.net)});
+    nets.push_back({f.path, std::move(loaded.net), nullptr});
   }
+  for (const std::string& path : plugin_files) nets.push_back({path, {}, std::make_shared<control::NetPlugin>(path)});
 
   std::vector<control::TrialSpec> specs;
   const int controllers = kind == ControllerKind::Net ? static_cast<int>(nets.size()) : 1;
@@ -158,7 +173,9 @@ int main(int argc, char** argv) {
   // clang-format off
   options.add_options()
     ("net", po::value<std::vector<std::string>>(), "trained Elman net (.net, - = stdin); repeat to compare several")
-    ("controller", po::value<std::string>(), "net or ellipse (default: net when --net is given)")
+    ("controller", po::value<std::string>(), "net, plugin or ellipse (default: net with --net, plugin with --plugin)")
+    ("plugin", po::value<std::vector<std::string>>(),
+     "a net exported by elman-export --format c --name NAME, compiled into NAME.so (repeatable)")
     ("duration", po::value<double>()->default_value(300), "gait seconds per walk (after settling)")
     ("trials", po::value<int>()->default_value(1), "walks per controller, seeds S..S+N-1")
     ("context-init", po::value<std::string>()->default_value("file"),

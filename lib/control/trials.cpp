@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "lib/control/net_gait_controller.h"
+#include "lib/control/plugin_gait_controller.h"
 #include "lib/control/trajectory.h"
 #include "lib/robot/teacher.h"
 
@@ -34,8 +35,13 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
     net_options.context_init = options.context_init;
     net_options.sensor_noise_deg = setup.disturbances.sensor_noise_deg;
     net_options.noise_seed = spec.seed;
-    NetGaitController controller(gait_net.net, GaitIo(model, setup.margin), net_options);
-    result.summary = robot::run_walk(model, run, controller, &recorder);
+    if (gait_net.plugin) {
+      PluginGaitController controller(*gait_net.plugin, GaitIo(model, setup.margin), net_options);
+      result.summary = robot::run_walk(model, run, controller, &recorder);
+    } else {
+      NetGaitController controller(gait_net.net, GaitIo(model, setup.margin), net_options);
+      result.summary = robot::run_walk(model, run, controller, &recorder);
+    }
   }
   result.phase_rms = phase_aligned_rms(cycle, recorder.targets());
   if (options.record) result.trajectory = recorder.text();

@@ -3,6 +3,7 @@
 // independent seeded trials run on all cores, with the measurements the
 // runner reports.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,9 +18,14 @@ namespace control {
 // The teacher is called "ellipse" in options and tables (--controller ellipse).
 enum class ControllerKind { Net, Teacher };
 
+class NetPlugin;
+
+// A trained net: a .net file, or the same net exported as C and compiled
+// into a plugin (then `plugin` is set and `net` unused).
 struct GaitNet {
   std::string name;  // file name, for tables and messages
   elman::ElmanNetwork net;
+  std::shared_ptr<const NetPlugin> plugin;
 };
 
 struct TrialSpec {

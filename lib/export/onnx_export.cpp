@@ -1,5 +1,6 @@
 #include "lib/export/onnx_export.h"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 #include <tuple>
@@ -77,20 +78,44 @@ class GraphBuilder {
     return x;
   }
 
+  // arith.h's activations: the same roundings, the double steps in double.
   std::string act_func(ActFunc f, const std::string& net, const std::vector<float>& bias) {
     if (f == ActFunc::Identity) return net;
-    const std::string sum = node("Add", {net, floats(bias, {1, static_cast<std::int64_t>(bias.size())})});
+    const std::string b = floats(bias, {1, static_cast<std::int64_t>(bias.size())});
     switch (f) {
-      case ActFunc::Logistic: return node("Sigmoid", {sum});
-      case ActFunc::TanH: return node("Tanh", {sum});
+      case ActFunc::TanH: return to_float(node("Tanh", {to_double(node("Add", {net, b}))}));
+      case ActFunc::Logistic: {
+        const std::string a = node("Sub", {node("Neg", {net}), b});
+        const std::string ad = to_double(a);
+        const std::string e =
+            node("Where", {node("Greater", {ad, scalar_double(88.72)}), scalar(3.40282347e38f),
+                           node("Where", {node("Less", {ad, scalar_double(-88.0)}), scalar(0.0f),
+                                          to_float(node("Exp", {ad}))})});
+        return to_float(node("Div", {scalar_double(1.0), node("Add", {scalar_double(1.0), to_double(e)})}));
+      }
       case ActFunc::Identity:
       case ActFunc::IdentityPlusBias: break;
     }
-    return sum;
+    return node("Add", {net, b});
+  }
+
+  std::string to_double(const std::string& x) { return cast(x, onnx::TensorProto::DOUBLE); }
+  std::string to_float(const std::string& x) { return cast(x, onnx::TensorProto::FLOAT); }
+  std::string scalar_double(double v) {
+    onnx::TensorProto* t = graph_.add_initializer();
+    t->set_name(fresh("const"));
+    t->set_data_type(onnx::TensorProto::DOUBLE);
+    t->add_double_data(v);
+    return t->name();
   }
 
  private:
   std::string fresh(const std::string& what) { return what + "_" + std::to_string(++count_); }
+  std::string cast(const std::string& x, onnx::TensorProto::DataType to) {
+    const std::string out = node("Cast", {x});
+    attribute("to", to);
+    return out;
+  }
 
   onnx::GraphProto& graph_;
   onnx::NodeProto* last_ = nullptr;
@@ -107,8 +132,8 @@ void tensor_value(onnx::ValueInfoProto* v, const std::string& name, std::int64_t
 }
 
 // The step as layers: units whose sources are all known by level L - 1 are
-// computed together at level L, one MatMul per (level, act, out) group, on the
-// row of every value known so far (inputs, state, constants, earlier groups).
+// computed together at level L, one group per (level, act, out), from the row
+// of every value known so far (inputs, state, constants, earlier groups).
 class StepGraph {
  public:
   StepGraph(const StepPlan& plan, GraphBuilder& b) : plan_(plan), b_(b) {}
@@ -121,7 +146,9 @@ class StepGraph {
     std::vector<float> constants;
     for (const PlannedUnit& p : plan_.computed) collect_constants(p, constants);
     for (const PlannedUnit& p : plan_.contexts) collect_constants(p, constants);
-    if (!constants.empty()) parts.push_back(b_.floats(constants, {1, static_cast<std::int64_t>(constants.size())}));
+    zero_slot_ = known_ + static_cast<int>(constants.size());
+    constants.push_back(0.0f);
+    parts.push_back(b_.floats(constants, {1, static_cast<std::int64_t>(constants.size())}));
     known_ += static_cast<int>(constants.size());
     row_ = concat(parts);
 
@@ -199,16 +226,28 @@ class StepGraph {
     return b_.columns(concat(variants), pick);
   }
 
+  // The members' net inputs as the forward pass sums them, link by link in
+  // float (ONNX Runtime's elementwise Mul and Add round as C does); a member
+  // with fewer links adds 0 * 0 (the row's zero slot) for the rest.
   std::string layer(const std::vector<int>& members, const std::vector<PlannedUnit>& units, ActFunc act, OutFunc out) {
     const std::int64_t n = static_cast<std::int64_t>(members.size());
-    std::vector<float> w(static_cast<size_t>(known_) * members.size(), 0.0f);
+    size_t longest = 0;
     std::vector<float> bias;
-    for (size_t j = 0; j < members.size(); ++j) {
-      const PlannedUnit& p = units[members[j]];
-      bias.push_back(p.bias);
-      for (const PlannedLink& l : p.links) w[static_cast<size_t>(slot(l.source)) * members.size() + j] += l.weight;
+    for (int m : members) {
+      longest = std::max(longest, units[m].links.size());
+      bias.push_back(units[m].bias);
     }
-    const std::string net = b_.node("MatMul", {row_, b_.floats(w, {known_, n})});
+    std::string net = b_.floats(std::vector<float>(members.size(), 0.0f), {1, n});
+    for (size_t j = 0; j < longest; ++j) {
+      std::vector<std::int64_t> from;
+      std::vector<float> weight;
+      for (int m : members) {
+        const bool has = j < units[m].links.size();
+        from.push_back(has ? slot(units[m].links[j].source) : zero_slot_);
+        weight.push_back(has ? units[m].links[j].weight : 0.0f);
+      }
+      net = b_.node("Add", {net, b_.node("Mul", {b_.floats(weight, {1, n}), b_.columns(row_, from)})});
+    }
     return b_.out_func(out, b_.act_func(act, net, bias));
   }
 
@@ -223,6 +262,7 @@ class StepGraph {
   GraphBuilder& b_;
   std::string row_;
   int known_ = 0;
+  int zero_slot_ = 0;
   std::map<int, int> constant_slot_;
   std::vector<int> computed_slot_;
 };

@@ -1,0 +1,61 @@
+#include "lib/control/plugin_gait_controller.h"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+namespace control {
+
+NetPlugin::NetPlugin(const std::string& path) {
+  const std::filesystem::path p(path);
+  const std::string symbol = p.stem().string() + "_entry";
+  // A bare file name is a file here, not a library on the search path.
+  const std::string where = p.has_parent_path() ? path : "./" + path;
+  handle_ = dlopen(where.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle_) throw std::runtime_error(path + ": cannot load: " + dlerror());
+  entry_ = static_cast<const elman_export_entry*>(dlsym(handle_, symbol.c_str()));
+  std::string problem;
+  if (!entry_) problem = "no symbol " + symbol + " (elman-export --name must be the file's name)";
+  else if (entry_->abi_version != 1)
+    problem = symbol + ": ABI version " + std::to_string(entry_->abi_version) + ", this ode-runner reads 1";
+  else if (entry_->inputs != kGaitInputs || entry_->outputs != kGaitOutputs)
+    problem = "a gait net needs " + std::to_string(kGaitInputs) + " inputs and " + std::to_string(kGaitOutputs) +
+              " outputs, this one has " + std::to_string(entry_->inputs) + " and " + std::to_string(entry_->outputs);
+  if (!problem.empty()) {
+    dlclose(handle_);
+    throw std::runtime_error(path + ": " + problem);
+  }
+}
+
+NetPlugin::~NetPlugin() { dlclose(handle_); }
+
+PluginGaitController::PluginGaitController(const NetPlugin& plugin, const GaitIo& io,
+                                           const NetGaitControllerOptions& options)
+    : entry_(plugin.entry()),
+      io_(io),
+      noise_(options.sensor_noise_deg, options.noise_seed, "sensor noise"),
+      state_((entry_.state_size + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t)),
+      inputs_(kGaitInputs),
+      outputs_(kGaitOutputs) {
+  entry_.reset(state_.data());
+}
+
+robot::Angles PluginGaitController::targets(const robot::Observation& observation) {
+  // The same encoding and float conversion as NetGaitController.
+  const GaitInputs in = io_.encode(noise_(observation.angles), observation.bumpers);
+  std::copy(in.begin(), in.end(), inputs_.begin());
+  entry_.step(state_.data(), inputs_.data(), outputs_.data());
+  GaitOutputs out{};
+  for (int i = 0; i < kGaitOutputs; ++i) {
+    if (!std::isfinite(outputs_[i]))
+      throw std::runtime_error("net output " + std::to_string(i + 1) + " is not finite at t = " +
+                               std::to_string(observation.time) + " s");
+    out[i] = outputs_[i];
+  }
+  return io_.decode(out);
+}
+
+}  // namespace control
