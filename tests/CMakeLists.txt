@@ -63,7 +63,7 @@ foreach(suite export_tests export_interop_tests)
   add_dependencies(${suite} onnxruntime-node)
 endforeach()
 # pipeline: samples/paper.sh --reduced end to end, and its pictures.
-add_suite(pipeline pipeline WHOLE TOOLS ode-teacher elman-net elman-train elman-test ode-runner)
+add_suite(pipeline pipeline WHOLE TOOLS ode-teacher elman-net elman-train elman-test ode-runner elman-export)
 add_suite(viewer sim WHOLE TOOLS ode-runner)
 # unit: the fuzz targets replayed on their kept corpus (tests/fuzz/replay.cmake).
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay.cmake)

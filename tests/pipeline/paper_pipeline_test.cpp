@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -162,6 +163,23 @@ TEST_F(PaperPipeline, TableFiveCarriesTheReferenceLevels) {
   std::snprintf(copy, sizeof copy, "%.6f", baselines[0]);
   EXPECT_NE(table.find(copy), std::string::npos) << copy;
   EXPECT_NE(table.find("| mean ± SD (2 runs) |"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+// samples/export.sh on the pipeline's output: the best net deployed as C,
+// replayed over the generalisation set bit for bit, and as ONNX.
+TEST_F(PaperPipeline, ExportSampleDeploysTheBestNet) {
+  ASSERT_EQ(exit_code, 0) << output;
+  const std::string tools = TOOLS_DIR;
+  const auto r = test_support::run(std::string(SOURCE_DIR) + "/samples/export.sh " + tools.substr(0, tools.rfind('/')) +
+                                   " " + out_dir);
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("steps, bit-identical to elman-test"), std::string::npos) << r.out;
+  for (const char* file : {"gait.h", "gait.c", "gait.onnx", "replay"})
+    EXPECT_TRUE(std::filesystem::exists(out_dir + "/export/" + file)) << file;
 }
 
 }  // namespace
