@@ -11,7 +11,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* const kTools[] = {"snns-fmt", "elman-net", "elman-train", "elman-test", "ode-teacher", "ode-runner"};
+const char* const kTools[] = {"snns-fmt",    "elman-net",  "elman-train", "elman-test",
+                               "elman-export", "ode-teacher", "ode-runner"};
 
 std::string man_page(const std::string& tool) { return test_support::tool_path("man/" + tool + ".1"); }
 
