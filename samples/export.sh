@@ -36,8 +36,11 @@ echo "export.sh: exporting $net" >&2
 
 $cc -std=c99 -O2 -ffp-contract=off -Wall -Wextra -pedantic -Werror -I"$dest" "$here/export/replay.c" "$dest/gait.c" \
   -o "$dest/replay" -lm
-# The generalisation set's inputs, one row per pattern.
-awk '/^# Input pattern/ { getline; print }' "$out/gen.pat" > "$dest/gen_inputs.tsv"
+# The generalisation set's inputs, one row per pattern (SNNS wraps them over lines).
+awk '/^# Input pattern/ { row = ""; inside = 1; next }
+  /^# / { if (inside) print row; inside = 0; next }
+  inside { row = row $0 }
+  END { if (inside) print row }' "$out/gen.pat" > "$dest/gen_inputs.tsv"
 "$dest/replay" < "$dest/gen_inputs.tsv" > "$dest/outputs_c.tsv"
 "$tools/elman-test" --net "$net" --patterns "$out/gen.pat" --outputs "$dest/outputs_ours.tsv" > /dev/null
 if cmp -s "$dest/outputs_c.tsv" "$dest/outputs_ours.tsv"; then
