@@ -91,15 +91,7 @@ class Writer {
     return name_ + "_" + h + "(net, " + literal(p.bias) + ")";
   }
 
-  std::string value(const Source& s) const {
-    switch (s.kind) {
-      case Source::Kind::Input:
-      case Source::Kind::Computed:
-      case Source::Kind::Context: return "u[" + std::to_string(s.unit) + "]";
-      case Source::Kind::Constant: break;
-    }
-    return literal(s.value);
-  }
+  static std::string value(const Source& s) { return "u[" + std::to_string(s.unit) + "]"; }
 
   // net = the sum of the unit's links in the forward pass's order.
   void net_input(std::ostream& o, const PlannedUnit& p) {

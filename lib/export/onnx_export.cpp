@@ -133,7 +133,7 @@ void tensor_value(onnx::ValueInfoProto* v, const std::string& name, std::int64_t
 
 // The step as layers: units whose sources are all known by level L - 1 are
 // computed together at level L, one group per (level, act, out), from the row
-// of every value known so far (inputs, state, constants, earlier groups).
+// of every value known so far (inputs, state, a zero, earlier groups).
 class StepGraph {
  public:
   StepGraph(const StepPlan& plan, GraphBuilder& b) : plan_(plan), b_(b) {}
@@ -143,13 +143,8 @@ class StepGraph {
     parts.push_back(input_values());
     parts.push_back("state_in");
     known_ = static_cast<int>(plan_.input_units.size() + plan_.contexts.size());
-    std::vector<float> constants;
-    for (const PlannedUnit& p : plan_.computed) collect_constants(p, constants);
-    for (const PlannedUnit& p : plan_.contexts) collect_constants(p, constants);
-    zero_slot_ = known_ + static_cast<int>(constants.size());
-    constants.push_back(0.0f);
-    parts.push_back(b_.floats(constants, {1, static_cast<std::int64_t>(constants.size())}));
-    known_ += static_cast<int>(constants.size());
+    zero_slot_ = known_++;
+    parts.push_back(b_.floats({0.0f}, {1, 1}));
     row_ = concat(parts);
 
     std::vector<int> level(plan_.computed.size(), 0);
@@ -192,22 +187,13 @@ class StepGraph {
   }
 
  private:
-  void collect_constants(const PlannedUnit& p, std::vector<float>& constants) {
-    for (const PlannedLink& l : p.links)
-      if (l.source.kind == Source::Kind::Constant && !constant_slot_.count(l.source.unit)) {
-        constant_slot_[l.source.unit] = known_ + static_cast<int>(constants.size());
-        constants.push_back(l.source.value);
-      }
-  }
-
   int slot(const Source& s) const {
     switch (s.kind) {
       case Source::Kind::Input: return s.index;
       case Source::Kind::Context: return static_cast<int>(plan_.input_units.size()) + s.index;
-      case Source::Kind::Computed: return computed_slot_[s.index];
-      case Source::Kind::Constant: break;
+      case Source::Kind::Computed: break;
     }
-    return constant_slot_.at(s.unit);
+    return computed_slot_[s.index];
   }
 
   // The inputs after their units' out functions.
@@ -263,7 +249,6 @@ class StepGraph {
   std::string row_;
   int known_ = 0;
   int zero_slot_ = 0;
-  std::map<int, int> constant_slot_;
   std::vector<int> computed_slot_;
 };
 

@@ -21,18 +21,11 @@ StepPlan plan_step(const elman::ElmanNetwork& net, const std::vector<std::string
   for (int u : net.inputs) plan.input_out.push_back(net.out_func[u]);
   const elman::NetState loaded = net.loaded_state();
 
-  // Where each unit's output is read from while the step runs.
-  std::vector<Source> where(net.unit_count);
-  for (int u = 0; u < net.unit_count; ++u) {
-    // Units the step never updates keep the output they were loaded with
-    // (the forward pass reads them from its state).
-    where[u].kind = Source::Kind::Constant;
-    where[u].value = loaded.out[u];
-    where[u].unit = u;
-  }
-  for (size_t k = 0; k < net.inputs.size(); ++k) where[net.inputs[k]] = {Source::Kind::Input, static_cast<int>(k), 0, net.inputs[k]};
+  // Where each unit's output is read from while the step runs; -1: not yet.
+  std::vector<Source> where(net.unit_count, {Source::Kind::Input, -1, 0});
+  for (size_t k = 0; k < net.inputs.size(); ++k) where[net.inputs[k]] = {Source::Kind::Input, static_cast<int>(k), net.inputs[k]};
   for (size_t k = 0; k < net.contexts.size(); ++k)
-    where[net.contexts[k]] = {Source::Kind::Context, static_cast<int>(k), 0, net.contexts[k]};
+    where[net.contexts[k]] = {Source::Kind::Context, static_cast<int>(k), net.contexts[k]};
 
   auto planned = [&](int u) {
     const std::string unit_text = "unit " + std::to_string(u + 1);
@@ -44,7 +37,9 @@ StepPlan plan_step(const elman::ElmanNetwork& net, const std::vector<std::string
     check_finite(p.bias, unit_text + " bias", name);
     for (int l = net.link_begin[u]; l < net.link_begin[u + 1]; ++l) {
       const Source& s = where[net.link_src[l]];
-      if (s.kind == Source::Kind::Constant) check_finite(s.value, "unit " + std::to_string(s.unit + 1) + " output", name);
+      if (s.index < 0)
+        throw std::logic_error(name + ": unit " + std::to_string(u + 1) + " reads unit " +
+                               std::to_string(net.link_src[l] + 1) + " before the step computes it");
       check_finite(net.weight[l], unit_text + " link weight from unit " + std::to_string(net.link_src[l] + 1), name);
       p.links.push_back({s, net.weight[l]});
     }
@@ -52,7 +47,7 @@ StepPlan plan_step(const elman::ElmanNetwork& net, const std::vector<std::string
   };
   auto compute = [&](int u) {
     plan.computed.push_back(planned(u));
-    where[u] = {Source::Kind::Computed, static_cast<int>(plan.computed.size()) - 1, 0, u};
+    where[u] = {Source::Kind::Computed, static_cast<int>(plan.computed.size()) - 1, u};
   };
   for (int u : net.hidden) compute(u);
   for (int u : net.outputs) {

@@ -10,12 +10,14 @@
 
 namespace netexport {
 
+// ElmanNetwork::from_file's checks (no dead units, no loop without a
+// context, outputs feed only contexts) make every unit a step reads an input,
+// a context (last step's value) or a unit computed earlier in the step.
 struct Source {
-  enum class Kind { Input, Context, Computed, Constant };
-  Kind kind = Kind::Constant;
-  int index = 0;      // Input: input number; Context: context number; Computed: position in the plan
-  float value = 0;    // Constant: the unit's loaded output, which the step never changes
-  int unit = 0;       // 0-based source unit
+  enum class Kind { Input, Context, Computed };
+  Kind kind = Kind::Input;
+  int index = 0;  // Input: input number; Context: context number; Computed: position in the plan
+  int unit = 0;   // 0-based source unit
 };
 
 struct PlannedLink {

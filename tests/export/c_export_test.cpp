@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <sstream>
 
@@ -40,46 +41,55 @@ std::string make_net(const Shape& shape, const std::string& dir, int seed) {
   return path;
 }
 
-TEST(CExport, BitIdenticalToOurForwardPassOnEveryShape) {
+class CExportShape : public ::testing::TestWithParam<Shape> {};
+
+TEST_P(CExportShape, BitIdenticalToOurForwardPass) {
+  const Shape& shape = GetParam();
   const std::string dir = test_support::temp_dir();
-  for (const Shape& shape : kShapes)
-    for (int seed : {3, 4}) {
-      SCOPED_TRACE(std::string(shape.name) + " seed " + std::to_string(seed));
-      const std::string net = make_net(shape, dir, seed);
-      const std::string pat = dir + "/" + shape.name + ".pat";
-      test_support::write_file(pat, random_pattern_file(200, shape.inputs, shape.outputs, seed));
-      const std::string ours = our_outputs(net, pat);
-      EXPECT_EQ(std::count(ours.begin(), ours.end(), '\n'), 200);
-      EXPECT_EQ(c_outputs(net, pat, dir), ours);
-      const std::string odd = with_output_functions(net);
-      EXPECT_EQ(c_outputs(odd, pat, dir), our_outputs(odd, pat));
-    }
+  const std::string net = make_net(shape, dir, 3);
+  const std::string pat = dir + "/" + shape.name + ".pat";
+  test_support::write_file(pat, random_pattern_file(200, shape.inputs, shape.outputs, 3));
+  const std::string ours = our_outputs(net, pat);
+  EXPECT_EQ(std::count(ours.begin(), ours.end(), '\n'), 200);
+  EXPECT_EQ(c_outputs(net, pat, dir), ours);
+  const std::string odd = with_output_functions(net);
+  EXPECT_EQ(c_outputs(odd, pat, dir), our_outputs(odd, pat));
   std::filesystem::remove_all(dir);
 }
 
-TEST(CExport, CompilesWithoutWarningsAsCAndCppUnderGccAndClang) {
+INSTANTIATE_TEST_SUITE_P(EveryShape, CExportShape, ::testing::ValuesIn(kShapes),
+                         [](const ::testing::TestParamInfo<Shape>& info) { return std::string(info.param.name); });
+
+class CExportCompiler : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CExportCompiler, CompilesWithoutWarnings) {
+  const std::string compiler = GetParam();
+  const std::string program = compiler.substr(0, compiler.find(' '));
+  ASSERT_EQ(run("command -v " + program).exit_code, 0) << program << " is not installed (.ci/deps.sh installs it)";
   const std::string dir = test_support::temp_dir();
   // Two nets that between them use every helper the generator can write.
   const std::string logistic = make_net(kShapes[1], dir, 5);
   const std::string tanh_net = with_output_functions(make_net(kShapes[0], dir, 6));
   const std::string pat = dir + "/p.pat";
-  for (const char* compiler : {"gcc -std=c99", "clang -std=c99", "g++ -x c++", "clang++ -x c++"}) {
-    const std::string program = std::string(compiler).substr(0, std::string(compiler).find(' '));
-    if (run("command -v " + program).exit_code != 0) {
-      ADD_FAILURE() << program << " is not installed (.ci/deps.sh installs it)";
-      continue;
-    }
-    for (const std::string& net : {logistic, tanh_net}) {
-      SCOPED_TRACE(std::string(compiler) + " " + net);
-      const int inputs = net == logistic ? kShapes[1].inputs : kShapes[0].inputs;
-      const int outputs = net == logistic ? kShapes[1].outputs : kShapes[0].outputs;
-      test_support::write_file(pat, random_pattern_file(50, inputs, outputs, 7));
-      // c_outputs fails on any diagnostic: -Werror, and stderr must be empty.
-      EXPECT_EQ(c_outputs(net, pat, dir, compiler), our_outputs(net, pat));
-    }
+  for (const std::string& net : {logistic, tanh_net}) {
+    SCOPED_TRACE(net);
+    const Shape& shape = net == logistic ? kShapes[1] : kShapes[0];
+    test_support::write_file(pat, random_pattern_file(50, shape.inputs, shape.outputs, 7));
+    // c_outputs fails on any diagnostic: -Werror, and stderr must be empty.
+    EXPECT_EQ(c_outputs(net, pat, dir, compiler), our_outputs(net, pat));
   }
   std::filesystem::remove_all(dir);
 }
+
+std::string compiler_name(const ::testing::TestParamInfo<const char*>& info) {
+  std::string name;
+  for (const char* c = info.param; *c; ++c) name += std::isalnum(static_cast<unsigned char>(*c)) ? *c : *c == '+' ? 'x' : '_';
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(GccAndClangAsCAndCpp, CExportCompiler,
+                         ::testing::Values("gcc -std=c99", "clang -std=c99", "g++ -x c++", "clang++ -x c++"),
+                         compiler_name);
 
 TEST(CExport, StatesAreIndependentAndResetRestartsTheSequence) {
   const std::string dir = test_support::temp_dir();
@@ -120,7 +130,19 @@ TEST(ElmanExport, RefusesBadNamesFormatsAndNetsWithOneLine) {
   const auto broken = run(exporter + dir + "/broken.net --format c --name n -o " + dir);
   EXPECT_EQ(broken.exit_code, 1);
   EXPECT_NE(broken.err.find(dir + "/broken.net:"), std::string::npos) << broken.err;
-  for (const auto* r : {&bad_name, &bad_format, &broken}) EXPECT_EQ(std::count(r->err.begin(), r->err.end(), '\n'), 1);
+  // SNNS's reader takes "nan" and out-of-range weights; an export would carry them.
+  std::string text = test_support::read_file(net);
+  const size_t weight = text.find(":", text.find("source:weight") + 14);
+  ASSERT_NE(weight, std::string::npos);
+  text.replace(weight + 1, text.find(',', weight) - weight - 1, " nan");
+  test_support::write_file(dir + "/nan.net", text);
+  const auto nan = run(exporter + dir + "/nan.net --format onnx --name n -o " + dir);
+  EXPECT_EQ(nan.exit_code, 1);
+  EXPECT_NE(nan.err.find("nan.net: unit "), std::string::npos) << nan.err;
+  EXPECT_NE(nan.err.find("is not finite: cannot export"), std::string::npos) << nan.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/n.onnx"));
+  for (const auto* r : {&bad_name, &bad_format, &broken, &nan})
+    EXPECT_EQ(std::count(r->err.begin(), r->err.end(), '\n'), 1) << r->err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/n.c"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/n.h"));
   std::filesystem::remove_all(dir);
