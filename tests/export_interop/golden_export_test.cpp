@@ -58,8 +58,10 @@ TEST(GoldenExport, CIsBitIdenticalOnTheTeachersPatterns) {
   fs::remove_all(dir);
 }
 
-// The paper case's test set is the teacher's generalisation set of the
-// paper's protocol (patterns 3001..6000 of the 300 s walk).
+// The paper case's test set stands in for the generalisation set: 3000 gait
+// patterns (16 inputs, 12 outputs) as the paper's protocol tests on, fixed in
+// ../shared, so neither a 300 s teacher walk nor the physics defaults of the
+// day enter the test.
 TEST(GoldenExport, OnnxRuntimeAgreesWithinOneMillionthOnTheGeneralisationSet) {
   REQUIRE_SHARED();
   REQUIRE_ONNXRUNTIME();
