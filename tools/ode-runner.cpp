@@ -1,5 +1,7 @@
 // ode-runner: walks the simulated quadruped closed loop with a trained Elman
 // net (or the teacher, for comparison) and measures the walk.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,6 +12,7 @@
 #include <vector>
 
 #include "lib/cli/io.h"
+#include "lib/cli/progress.h"
 #include "lib/cli/tool.h"
 #include "lib/control/gait_io.h"
 #include "lib/control/net_gait_controller.h"
@@ -32,6 +35,8 @@ const char* const kDetails =
     "A trial \"walks\" when it does not fall and covers at least 90% of the\n"
     "distance the teacher walks undisturbed under the same robot and gait\n"
     "options (run once for that reference). Trials use seeds S..S+N-1.\n"
+    "When stderr is a terminal, it shows the walks done out of all and the time\n"
+    "left while they run (nothing of it reaches a file or a pipe).\n"
     "--summary: TSV, one row per trial: the columns of ode-teacher --summary,\n"
     "then controller, trial, seed, push_time_s, phase_rms_*_deg (the net's\n"
     "targets against the teacher's, each gait period compared at its best phase),\n"
@@ -119,7 +124,10 @@ void run(const po::variables_map& vm) {
           .front()
           .summary.distance;
     });
+  cli::TerminalProgress progress(STDERR_FILENO, "walks", specs.size());
+  options.on_trial_done = [&progress](std::size_t done) { progress.update(done); };
   std::vector<control::TrialResult> results = control::run_trials(setup, nets, specs, options);
+  progress.clear();
   const double reference = is_reference ? results.front().summary.distance : reference_walk.get();
   control::set_reference(results, reference);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -58,12 +59,18 @@ std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<Ga
   std::vector<TrialResult> results(specs.size());
   std::vector<std::exception_ptr> errors(specs.size());
   std::atomic<std::size_t> next{0};
+  std::mutex done_mutex;
+  std::size_t done = 0;
   auto worker = [&] {
     for (std::size_t i = next++; i < specs.size(); i = next++) {
       try {
         results[i] = run_one(setup, nets, specs[i], options, cycle);
       } catch (...) {
         errors[i] = std::current_exception();
+      }
+      if (options.on_trial_done) {
+        std::lock_guard<std::mutex> lock(done_mutex);
+        options.on_trial_done(++done);
       }
     }
   };

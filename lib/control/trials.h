@@ -2,7 +2,9 @@
 // Closed-loop walks of the teacher (ellipse) or of trained nets, as
 // independent seeded trials run on all cores, with the measurements the
 // runner reports.
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -33,6 +35,9 @@ struct TrialOptions {
   std::optional<float> context_init;  // nullopt: the net file's activations
   bool record = false;                // keep the full trajectory text
   int threads = 0;                    // 0: one per core
+  // Called after each trial with the number finished so far, one call at a
+  // time (never concurrently): a progress display, for instance.
+  std::function<void(std::size_t done)> on_trial_done;
 };
 
 struct TrialResult {
