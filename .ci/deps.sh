@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(g++ cmake make pkg-config libode-dev libeigen3-dev libboost-dev
           libboost-program-options-dev libgtest-dev gnuplot-nox chromium valgrind
-          help2man man-db)
+          help2man man-db parallel openssh-server openssh-client slurm-wlm munge)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
