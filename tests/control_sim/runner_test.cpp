@@ -96,3 +96,35 @@ TEST(OdeRunner, UntrainedNetWalksWithoutCrashingAndIsNotAWalker) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Trials, ReportEachFinishedTrialOnceInOrder) {
+  std::vector<control::TrialSpec> specs;
+  for (std::uint64_t seed : {1, 2, 3}) specs.push_back({control::ControllerKind::Teacher, -1, 0, seed});
+  control::TrialOptions options;
+  options.threads = 2;
+  std::vector<std::size_t> calls;
+  options.on_trial_done = [&calls](std::size_t done) { calls.push_back(done); };
+  control::run_trials(short_setup(0.5), {}, specs, options);
+  EXPECT_EQ(calls, (std::vector<std::size_t>{1, 2, 3}));
+}
+
+// On a terminal (script(1) gives the tool one) stderr shows the walks done
+// in place; into a pipe it writes exactly the table, no progress.
+TEST(OdeRunner, ShowsProgressOnlyOnATerminal) {
+  const std::string dir = test_support::temp_dir();
+  const std::string command = tool_path("ode-runner") + " --trials 3 --duration 0.5 --threads 1";
+  const auto tty = run("script -qec '" + command + " 2>&1' " + dir + "/typescript");
+  ASSERT_EQ(tty.exit_code, 0) << tty.out << tty.err;
+  for (const char* text : {"\rwalks 0/3\r", "\rwalks 1/3, about ", "\rwalks 3/3"})
+    EXPECT_NE(tty.out.find(text), std::string::npos) << text << " in " << tty.out;
+  const auto piped = run(command);
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_EQ(piped.err.find('\r'), std::string::npos) << piped.err;
+  EXPECT_EQ(piped.err.find("walks 0/3"), std::string::npos) << piped.err;
+  EXPECT_EQ(piped.err.rfind("controller ", 0), 0u) << piped.err;  // the table comes first
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
