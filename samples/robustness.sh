@@ -5,17 +5,29 @@
 # side by side. Every walk is an ode-runner trial with its own seed.
 #
 #   samples/robustness.sh TOOLS_DIR OUT_DIR --nets "A.net B.net ..." \
-#       [--noise-nets "C.net ..."] [--trials N] [--duration S] [--quick]
+#       [--noise-nets "C.net ..."] [--trials N] [--duration S] [--quick] \
+#       [--only "LABEL,LABEL..."] [--jobs N] [--jobs-only | --merge-only]
 #
 # Each column gets at least N trials: the ellipse N seeds, each net
 # ceil(N / number of nets) seeds. Writes OUT_DIR/robustness.md (the table)
-# and OUT_DIR/robustness.tsv (one row per walk, ode-runner's summary columns
-# plus condition and column). --quick runs a shorter list of conditions.
+# and OUT_DIR/robustness.tsv (one row per walk: ode-runner's summary columns
+# but wall_seconds, then condition and column). --quick runs a shorter list
+# of conditions, --only the conditions of those labels ("none,push 5 N s").
+#
+# The walks are a sweep (see samples/sweep-merge.sh): OUT_DIR/robustness/
+# jobs.txt holds one ode-runner command per (condition, column), each writing
+# its own part, and the parts are merged in table order. By default GNU
+# parallel runs the jobs on this machine's cores (--jobs N: N at a time),
+# showing its progress bar and the time left when stderr is a terminal.
+# --jobs-only writes the job list and a Slurm array script (jobs.sbatch) and
+# stops, for running the jobs elsewhere (README, "On a cluster");
+# --merge-only then builds the tables from the parts.
 set -euo pipefail
 
 tools=$1 out=$2
 shift 2
-nets="" noise_nets="" trials=20 duration=120 quick=0
+here=$(cd "$(dirname "$0")" && pwd)
+nets="" noise_nets="" trials=20 duration=120 quick=0 only="" jobs="" mode=all
 while [ $# -gt 0 ]; do
   case $1 in
     --nets) nets=$2; shift 2 ;;
@@ -23,11 +35,17 @@ while [ $# -gt 0 ]; do
     --trials) trials=$2; shift 2 ;;
     --duration) duration=$2; shift 2 ;;
     --quick) quick=1; shift ;;
+    --only) only=$2; shift 2 ;;
+    --jobs) jobs=$2; shift 2 ;;
+    --jobs-only) mode=jobs; shift ;;
+    --merge-only) mode=merge; shift ;;
     *) echo "robustness.sh: unknown option $1" >&2; exit 1 ;;
   esac
 done
-[ -n "$nets" ] || { echo "robustness.sh: --nets is required" >&2; exit 1; }
+[ "$mode" = merge ] || [ -n "$nets" ] || { echo "robustness.sh: --nets is required" >&2; exit 1; }
 mkdir -p "$out/robustness"
+out=$(cd "$out" && pwd)
+sweep=$out/robustness
 
 conditions=(
   "none|"
@@ -44,51 +62,118 @@ if [ "$quick" = 1 ]; then
   conditions=("none|" "push 5 N s|--push 5" "rough floor 5 mm|--floor-roughness 0.005"
               "friction 0.4|--friction 0.4" "payload 6 kg|--payload 6" "sensor noise 1 deg|--sensor-noise 1")
 fi
+if [ -n "$only" ]; then
+  chosen=()
+  IFS=, read -r -a wanted <<< "$only"
+  for label in "${wanted[@]}"; do
+    found=""
+    for entry in "${conditions[@]}"; do [ "${entry%%|*}" = "$label" ] && found=$entry; done
+    [ -n "$found" ] || { echo "robustness.sh: --only: no condition \"$label\"" >&2; exit 1; }
+    chosen+=("$found")
+  done
+  conditions=("${chosen[@]}")
+fi
 
 per_net() {  # trials per net so that the column has at least $trials
   local count=$#
   echo $(( (trials + count - 1) / count ))
 }
 
+# Absolute paths, each quoted for the shell: a job line runs as it is on any
+# host that sees the same folders at the same paths.
+absolute() {
+  local path
+  for path in "$@"; do
+    case $path in /*) ;; *) path=$PWD/$path ;; esac
+    printf ' %q' "$path"
+  done
+}
+
+# The job list, one ode-runner per (condition, column) on one core (the
+# engine that runs the list decides how many at once), and the manifest that
+# labels each part for the merge.
+write_jobs() {
+  local runner entry label flags column args part index=0 job=0
+  runner=$(absolute "$tools/ode-runner")
+  rm -rf "$sweep/parts"
+  mkdir -p "$sweep/parts"
+  : > "$sweep/jobs.txt.tmp"
+  printf 'part\tcondition\tcolumn\n' > "$sweep/parts.tsv.tmp"
+  for entry in "${conditions[@]}"; do
+    label=${entry%%|*} flags=${entry#*|}
+    index=$((index + 1))
+    for column in ellipse paper noise; do
+      case $column in
+        ellipse) args="--controller ellipse --trials $trials" ;;
+        # shellcheck disable=SC2086
+        paper) args="$(absolute $nets) --trials $(per_net $nets) --context-init 0.2" ;;
+        noise) [ -n "$noise_nets" ] || continue
+               # shellcheck disable=SC2086
+               args="$(absolute $noise_nets) --trials $(per_net $noise_nets) --context-init 0.2" ;;
+      esac
+      job=$((job + 1))
+      part=parts/$(printf %04d "$job")
+      echo "${runner# } ${args# } --duration $duration${flags:+ $flags} --threads 1" \
+           "--summary$(absolute "$sweep/$part.tsv") 2>$(absolute "$sweep/$part.log")" >> "$sweep/jobs.txt.tmp"
+      printf '%s\t%s\t%s\n' "$part.tsv" "$label" "$column" >> "$sweep/parts.tsv.tmp"
+    done
+  done
+  printf 'trials\tduration\n%s\t%s\n' "$trials" "$duration" > "$sweep/settings.tsv"
+  mv "$sweep/parts.tsv.tmp" "$sweep/parts.tsv"
+  mv "$sweep/jobs.txt.tmp" "$sweep/jobs.txt"
+  "$here/sweep-sbatch.sh" "$sweep"
+}
+
+# The jobs on this machine's cores through GNU parallel, the engine of the
+# ssh recipe too; its progress (jobs done, time left) only on a terminal.
+run_jobs() {
+  local progress=()
+  [ -t 2 ] && progress=(--bar)
+  if ! parallel ${jobs:+-j "$jobs"} --halt soon,fail=1 --joblog "$sweep/joblog.tsv" "${progress[@]}" \
+       < "$sweep/jobs.txt"; then
+    awk -F'\t' 'NR > 1 && $7 != 0 { print "robustness.sh: job " $1 " failed (exit " $7 "): " $9 }' \
+      "$sweep/joblog.tsv" >&2
+    exit 1
+  fi
+}
+
 tsv=$out/robustness.tsv
-# An interrupt leaves no temporary table behind and ends the script by the
-# signal (the finished tables and per-column summaries stay).
+# An interrupt leaves no temporary file behind and ends the script by the
+# signal (the finished parts stay).
 interrupted() {
-  rm -f "$tsv.tmp" "$out/robustness.md.tmp"
+  rm -f "$tsv.tmp" "$out/robustness.md.tmp" "$sweep"/*.tmp
   echo "robustness.sh: interrupted; $tsv not written" >&2
   trap - "$1"
   kill -s "$1" $$
 }
 trap 'interrupted INT' INT
 trap 'interrupted TERM' TERM
-: > "$tsv.tmp"
-index=0
-for entry in "${conditions[@]}"; do
-  label=${entry%%|*} flags=${entry#*|}
-  index=$((index + 1))
-  for column in ellipse paper noise; do
-    case $column in
-      ellipse) args="--controller ellipse --trials $trials" ;;
-      paper) args="$nets --trials $(per_net $nets) --context-init 0.2" ;;
-      noise) [ -n "$noise_nets" ] || continue
-             args="$noise_nets --trials $(per_net $noise_nets) --context-init 0.2" ;;
-    esac
-    summary=$out/robustness/$index-$column.tsv
-    # shellcheck disable=SC2086
-    "$tools/ode-runner" $args --duration "$duration" $flags --summary "$summary" 2> "$summary.log"
-    header=1
-    [ -s "$tsv.tmp" ] && header=0
-    awk -v c="$label" -v k="$column" -v header=$header 'BEGIN { FS = OFS = "\t" }
-      NR == 1 { if (header) print $0, "condition", "column"; next }
-      { print $0, c, k }' "$summary" >> "$tsv.tmp"
-  done
-done
-mv "$tsv.tmp" "$tsv"
 
-awk -F'\t' -v trials="$trials" -v duration="$duration" -v with_noise="$([ -n "$noise_nets" ] && echo 1 || echo 0)" '
+if [ "$mode" != merge ]; then
+  write_jobs
+  if [ "$mode" = jobs ]; then
+    cat >&2 <<NEXT
+robustness.sh: $(wc -l < "$sweep/jobs.txt") jobs in $sweep/jobs.txt; run them with one of
+  parallel < $sweep/jobs.txt
+  parallel --sshloginfile HOSTS < $sweep/jobs.txt
+  sbatch --wait $sweep/jobs.sbatch
+then build the tables: $0 $tools $out --merge-only
+NEXT
+    exit 0
+  fi
+  command -v parallel > /dev/null || { echo "robustness.sh: GNU parallel is missing (Debian package parallel)" >&2; exit 1; }
+  run_jobs
+fi
+[ -f "$sweep/settings.tsv" ] || { echo "robustness.sh: $sweep/settings.tsv: no such file (write the jobs first)" >&2; exit 1; }
+trials=$(awk -F'\t' 'NR == 2 { print $1 }' "$sweep/settings.tsv")
+duration=$(awk -F'\t' 'NR == 2 { print $2 }' "$sweep/settings.tsv")
+"$here/sweep-merge.sh" "$sweep" "$tsv"
+
+awk -F'\t' -v trials="$trials" -v duration="$duration" '
 NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
 {
   c = $col["condition"]; k = $col["column"]
+  if (k == "noise") with_noise = 1
   if (!(c in seen)) { seen[c] = 1; order[++n] = c }
   runs[c, k]++
   if ($col["fell"] == 0) alive[c, k]++
