@@ -125,12 +125,15 @@ write_jobs() {
 }
 
 # The jobs on this machine's cores through GNU parallel, the engine of the
-# ssh recipe too; its progress (jobs done, time left) only on a terminal.
+# ssh recipe too. On a terminal its bar shows "percent done:left=time left"
+# and is blanked at the end; elsewhere nothing.
 run_jobs() {
-  local progress=()
+  local progress=() status=0
   [ -t 2 ] && progress=(--bar)
-  if ! parallel ${jobs:+-j "$jobs"} --halt soon,fail=1 --joblog "$sweep/joblog.tsv" "${progress[@]}" \
-       < "$sweep/jobs.txt"; then
+  parallel ${jobs:+-j "$jobs"} --halt soon,fail=1 --joblog "$sweep/joblog.tsv" "${progress[@]}" \
+    < "$sweep/jobs.txt" || status=$?
+  [ -t 2 ] && printf '\r%*s\r' "$(tput cols 2> /dev/null || echo 80)" '' >&2
+  if [ "$status" != 0 ]; then
     awk -F'\t' 'NR > 1 && $7 != 0 { print "robustness.sh: job " $1 " failed (exit " $7 "): " $9 }' \
       "$sweep/joblog.tsv" >&2
     exit 1

@@ -34,6 +34,7 @@ class ClusterSweep : public ::testing::Test {
     ASSERT_EQ(net.exit_code, 0) << net.err;
     const auto local = run(env + robustness("local"));
     ASSERT_EQ(local.exit_code, 0) << local.err;
+    local_err = local.err;
     local_tsv = read_file(dir + "/local/robustness.tsv");
     local_md = read_file(dir + "/local/robustness.md");
   }
@@ -51,7 +52,7 @@ class ClusterSweep : public ::testing::Test {
     EXPECT_EQ(read_file(dir + "/" + out + "/robustness.md"), local_md);
   }
 
-  std::string dir, env, local_tsv, local_md;
+  std::string dir, env, local_tsv, local_md, local_err;
 };
 
 TEST_F(ClusterSweep, TheLocalRunIsFourJobsOfTwoWalks) {
@@ -60,6 +61,23 @@ TEST_F(ClusterSweep, TheLocalRunIsFourJobsOfTwoWalks) {
   EXPECT_NE(local_md.find("| push 5 N s | 2/2 "), std::string::npos) << local_md;
   const std::string jobs = read_file(dir + "/local/robustness/jobs.txt");
   EXPECT_EQ(std::count(jobs.begin(), jobs.end(), '\n'), 4);
+}
+
+// Not on a terminal: no progress, only where the table is.
+TEST_F(ClusterSweep, TheLocalRunPrintsOnlyWhereTheTableIsWhenNotOnATerminal) {
+  EXPECT_EQ(local_err, "robustness table: " + dir + "/local/robustness.md\n");
+}
+
+// On a terminal (script(1) gives it one) GNU parallel's bar shows the jobs
+// done and left with the time left, "100% 4:0=0s" at the end, then blanked.
+TEST_F(ClusterSweep, TheLocalRunShowsTheJobsProgressOnATerminal) {
+  const auto tty = run(env + "script -qec \"" + robustness("tty") + "\" '" + dir + "/typescript'");
+  ASSERT_EQ(tty.exit_code, 0) << tty.out << tty.err;
+  EXPECT_NE(tty.out.find("100% 4:0="), std::string::npos) << tty.out;
+  const std::size_t table = tty.out.find("robustness table: ");
+  ASSERT_NE(table, std::string::npos) << tty.out;
+  EXPECT_EQ(tty.out.rfind('\r', table - 1), table - 1) << "the bar is blanked before the last line";
+  EXPECT_EQ(read_file(dir + "/tty/robustness.tsv"), local_tsv);
 }
 
 TEST_F(ClusterSweep, GnuParallelOverSshToTwoHostsGivesTheLocalTable) {
