@@ -52,6 +52,8 @@ add_suite(control_sim sim LIBS control TOOLS ode-runner ode-teacher elman-net el
 # pipeline: samples/paper.sh --reduced end to end, and its pictures.
 add_suite(pipeline pipeline WHOLE TOOLS ode-teacher elman-net elman-train elman-test ode-runner)
 add_suite(viewer sim WHOLE TOOLS ode-runner)
+# unit: samples/sweep-merge.sh on parts the tests write.
+add_suite(sweep unit)
 # cluster: a small sweep through GNU parallel over ssh and a Slurm job array,
 # each with daemons the test starts itself (skipped where they cannot start).
 add_suite(cluster cluster TOOLS ode-runner elman-net)
