@@ -79,21 +79,24 @@ per_net() {  # trials per net so that the column has at least $trials
   echo $(( (trials + count - 1) / count ))
 }
 
-# Absolute paths, each quoted for the shell: a job line runs as it is on any
-# host that sees the same folders at the same paths.
+# Each word quoted for the shell, and as an absolute path: a job line runs
+# as it is on any host that sees the same folders at the same paths.
+quoted() { printf ' %q' "$@"; }
 absolute() {
   local path
   for path in "$@"; do
     case $path in /*) ;; *) path=$PWD/$path ;; esac
-    printf ' %q' "$path"
+    quoted "$path"
   done
 }
 
 # The job list, one ode-runner per (condition, column) on one core (the
 # engine that runs the list decides how many at once), and the manifest that
-# labels each part for the merge.
+# labels each part for the merge. Each job starts in this folder, so that the
+# nets keep the names they were given here (the table's controller column).
 write_jobs() {
-  local runner entry label flags column args part index=0 job=0
+  local start runner entry label flags column args part index=0 job=0
+  start="cd$(absolute "$PWD") &&"
   runner=$(absolute "$tools/ode-runner")
   rm -rf "$sweep/parts"
   mkdir -p "$sweep/parts"
@@ -106,14 +109,14 @@ write_jobs() {
       case $column in
         ellipse) args="--controller ellipse --trials $trials" ;;
         # shellcheck disable=SC2086
-        paper) args="$(absolute $nets) --trials $(per_net $nets) --context-init 0.2" ;;
+        paper) args="$(quoted $nets) --trials $(per_net $nets) --context-init 0.2" ;;
         noise) [ -n "$noise_nets" ] || continue
                # shellcheck disable=SC2086
-               args="$(absolute $noise_nets) --trials $(per_net $noise_nets) --context-init 0.2" ;;
+               args="$(quoted $noise_nets) --trials $(per_net $noise_nets) --context-init 0.2" ;;
       esac
       job=$((job + 1))
       part=parts/$(printf %04d "$job")
-      echo "${runner# } ${args# } --duration $duration${flags:+ $flags} --threads 1" \
+      echo "$start${runner} ${args# } --duration $duration${flags:+ $flags} --threads 1" \
            "--summary$(absolute "$sweep/$part.tsv") 2>$(absolute "$sweep/$part.log")" >> "$sweep/jobs.txt.tmp"
       printf '%s\t%s\t%s\n' "$part.tsv" "$label" "$column" >> "$sweep/parts.tsv.tmp"
     done
