@@ -79,8 +79,8 @@ per_net() {  # trials per net so that the column has at least $trials
   echo $(( (trials + count - 1) / count ))
 }
 
-# Each word quoted for the shell, and as an absolute path: a job line runs
-# as it is on any host that sees the same folders at the same paths.
+# Words quoted for the shell, paths made absolute: a job line runs as it is
+# on any host that sees the same folders at the same paths.
 quoted() { printf ' %q' "$@"; }
 absolute() {
   local path
@@ -95,7 +95,7 @@ absolute() {
 # labels each part for the merge. Each job starts in this folder, so that the
 # nets keep the names they were given here (the table's controller column).
 write_jobs() {
-  local start runner entry label flags column args part index=0 job=0
+  local start runner entry label flags column args part job=0
   start="cd$(absolute "$PWD") &&"
   runner=$(absolute "$tools/ode-runner")
   rm -rf "$sweep/parts"
@@ -104,7 +104,6 @@ write_jobs() {
   printf 'part\tcondition\tcolumn\n' > "$sweep/parts.tsv.tmp"
   for entry in "${conditions[@]}"; do
     label=${entry%%|*} flags=${entry#*|}
-    index=$((index + 1))
     for column in ellipse paper noise; do
       case $column in
         ellipse) args="--controller ellipse --trials $trials" ;;
