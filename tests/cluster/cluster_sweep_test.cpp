@@ -55,16 +55,14 @@ class ClusterSweep : public ::testing::Test {
   std::string dir, env, local_tsv, local_md, local_err;
 };
 
-TEST_F(ClusterSweep, TheLocalRunIsFourJobsOfTwoWalks) {
+// Four jobs of two walks, no machine time in the table, and off a terminal
+// no progress: stderr says only where the table is.
+TEST_F(ClusterSweep, TheLocalRunIsFourJobsOfTwoWalksAndQuietOffATerminal) {
   EXPECT_EQ(std::count(local_tsv.begin(), local_tsv.end(), '\n'), 1 + 4 * 2);
-  EXPECT_EQ(local_tsv.find("wall_seconds"), std::string::npos);  // machine time is no part of the table
+  EXPECT_EQ(local_tsv.find("wall_seconds"), std::string::npos);
   EXPECT_NE(local_md.find("| push 5 N s | 2/2 "), std::string::npos) << local_md;
   const std::string jobs = read_file(dir + "/local/robustness/jobs.txt");
   EXPECT_EQ(std::count(jobs.begin(), jobs.end(), '\n'), 4);
-}
-
-// Not on a terminal: no progress, only where the table is.
-TEST_F(ClusterSweep, TheLocalRunPrintsOnlyWhereTheTableIsWhenNotOnATerminal) {
   EXPECT_EQ(local_err, "robustness table: " + dir + "/local/robustness.md\n");
 }
 
