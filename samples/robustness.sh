@@ -128,12 +128,20 @@ write_jobs() {
 
 # The jobs on this machine's cores through GNU parallel, the engine of the
 # ssh recipe too. On a terminal its bar shows "percent done:left=time left"
-# and is blanked at the end; elsewhere nothing.
+# and is blanked at the end; elsewhere nothing. It runs in the background and
+# is waited for, so that a signal to this script reaches its trap at once
+# (bash would run it only after a foreground parallel, and all its jobs,
+# ended); the trap passes it on as SIGINT, on which parallel stops its jobs
+# at once (a background job starts with SIGINT ignored: env restores it).
+runner_pid=""
 run_jobs() {
   local progress=() status=0
   [ -t 2 ] && progress=(--bar)
-  parallel ${jobs:+-j "$jobs"} --halt soon,fail=1 --joblog "$sweep/joblog.tsv" "${progress[@]}" \
-    < "$sweep/jobs.txt" || status=$?
+  env --default-signal=INT parallel ${jobs:+-j "$jobs"} --halt soon,fail=1 --joblog "$sweep/joblog.tsv" "${progress[@]}" \
+    < "$sweep/jobs.txt" &
+  runner_pid=$!
+  wait "$runner_pid" || status=$?
+  runner_pid=""
   [ -t 2 ] && printf '\r%*s\r' "$(tput cols 2> /dev/null || echo 80)" '' >&2
   if [ "$status" != 0 ]; then
     awk -F'\t' 'NR > 1 && $7 != 0 { print "robustness.sh: job " $1 " failed (exit " $7 "): " $9 }' \
@@ -146,6 +154,10 @@ tsv=$out/robustness.tsv
 # An interrupt leaves no temporary file behind and ends the script by the
 # signal (the finished parts stay).
 interrupted() {
+  if [ -n "$runner_pid" ]; then
+    kill -INT "$runner_pid" 2> /dev/null || true
+    wait "$runner_pid" || true
+  fi
   rm -f "$tsv.tmp" "$out/robustness.md.tmp" "$sweep"/*.tmp
   echo "robustness.sh: interrupted; $tsv not written" >&2
   trap - "$1"
