@@ -39,10 +39,11 @@ struct Range {
 
 // Contact and solver parameters (KNOWN-GOOD §6).
 struct ContactModel {
-  // Contact points per geom pair. 1 or 2 points step 3x / 2x cheaper and walk
-  // the same on a flat floor (distance within 0.2%), but a paw on fewer
-  // points rolls over more easily: 5 N·s pushes topple 6 of 8 (4 points: 3 of
-  // 8, as in KNOWN-GOOD §8) and 1 point falls on all 5 mm rough floors.
+  // Contact points per geom pair. 1 or 2 points step 2.7x / 1.8x cheaper and
+  // walk the same on a flat floor (distance within 0.2%), but a paw on fewer
+  // points rolls over more easily: with 2, 5 N·s pushes topple 13 of 20
+  // teacher walks (4 points: 8 of 20); with 1 (at 10 ms), even 3 N·s pushes
+  // topple 7 of 20 (README, "Simulation speed").
   int max_points = 4;
   double friction = 1.0;          // Coulomb mu (dContactApprox1: a ratio, not newtons)
   double stiffness = 1e5;         // kp per point, N/m

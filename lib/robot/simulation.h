@@ -46,7 +46,10 @@ enum class Solver { Step, QuickStep };
 Solver solver_by_name(const std::string& name);
 
 struct SimulationOptions {
-  double physics_step = 0.005;   // s, one solver step
+  // s, one solver step. The default is the longest step measured whose
+  // physics holds on every disturbance of the robustness table: from 10 ms on
+  // ODE diverges on rough floors (README, "Simulation speed").
+  double physics_step = 0.005;
   Solver solver = Solver::Step;
   int quick_step_iterations = 20;
   double start_time = 0;         // s, the clock at construction
