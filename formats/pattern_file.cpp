@@ -253,7 +253,7 @@ bool has_suffix(const std::string& s, std::string_view suffix) {
 
 class Parser {
  public:
-  Parser(std::string_view text, const std::string& file) : scanner_(text), file_(file) {}
+  Parser(std::string_view text, const std::string& file) : text_(text), scanner_(text), file_(file) {}
 
   PatternSet parse() {
     header();
@@ -268,7 +268,14 @@ class Parser {
       throw FileError(file_, at.line,
                       message.find("end of file") == std::string::npos ? message + " at end of file"
                                                                        : message);
-    throw FileError(file_, at.line, message, std::string(at.text));
+    // The token's column on its line; CR, LF and CR LF each end a line, as
+    // the scanner counts them.
+    const size_t offset = static_cast<size_t>(at.text.data() - text_.data());
+    const size_t begin = text_.find_last_of("\r\n", offset == 0 ? std::string_view::npos : offset - 1);
+    const size_t line_start = offset == 0 || begin == std::string_view::npos ? 0 : begin + 1;
+    const size_t line_end = std::min(text_.find_first_of("\r\n", offset), text_.size());
+    throw FileError(file_, at.line, message, std::string(at.text), static_cast<int>(offset - line_start) + 1,
+                    std::string(text_.substr(line_start, line_end - line_start)));
   }
   [[noreturn]] void syntax_error(const Token& at) const { fail(at, "syntax error"); }
 
@@ -481,6 +488,7 @@ class Parser {
     fail(remap_token_, "Invalid pattern remap function");
   }
 
+  std::string_view text_;
   Scanner scanner_;
   const std::string& file_;
   PatternSet set_;

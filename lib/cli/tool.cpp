@@ -137,7 +137,7 @@ int run_tool(const ToolInfo& info, int argc, char** argv, po::options_descriptio
   } catch (const UsageError& e) {
     std::cerr << info.name << ": " << e.what() << " (see " << info.name << " --help)\n";
   } catch (const snns::FileError& e) {
-    std::cerr << e.what() << "\n";  // already "file:line: what is wrong"
+    std::cerr << snns::diagnostic(e);  // "file:line:col: what is wrong", the line, a caret
   } catch (const std::exception& e) {
     std::cerr << info.name << ": " << e.what() << "\n";
   }
