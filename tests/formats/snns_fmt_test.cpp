@@ -40,12 +40,15 @@ TEST(SnnsFmt, ReadsStdin) {
   EXPECT_EQ(test_support::without_timestamps(dash.out), test_support::without_timestamps(none.out));
 }
 
-TEST(SnnsFmt, BadFileGivesOneLineAndNoOutput) {
+TEST(SnnsFmt, BadFileGivesTheSpotAndNoOutput) {
   auto r = run(fmt() + " -", kBad);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_TRUE(r.out.empty());
-  EXPECT_EQ(r.err.rfind("<stdin>:3: Syntax error", 0), 0u) << r.err;
-  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1);
+  // file:line:col, the line, a caret under column 1.
+  EXPECT_EQ(r.err,
+            "<stdin>:3:1: Syntax error: no name after \"network name :\" (near \"network name :\")\n"
+            "network name :\n"
+            "^\n");
 }
 
 TEST(SnnsFmt, CheckOnlyValidates) {
@@ -58,7 +61,7 @@ TEST(SnnsFmt, CheckOnlyValidates) {
   auto bad = run(fmt() + " --check " + dir + "/good.net " + dir + "/bad.net");
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_TRUE(bad.out.empty());
-  EXPECT_EQ(bad.err.rfind(dir + "/bad.net:3: ", 0), 0u) << bad.err;
+  EXPECT_EQ(bad.err.rfind(dir + "/bad.net:3:1: ", 0), 0u) << bad.err;
 }
 
 TEST(SnnsFmt, OutputFileIsAtomic) {
