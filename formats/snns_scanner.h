@@ -52,7 +52,6 @@ class SnnsScanner {
     if (c != kEof) --pos_;
   }
   size_t offset() const { return pos_; }
-  std::string_view text() const { return text_; }
   TextPosition position(size_t offset) const;
   TextPosition position() const { return position(pos_); }
   // The line holding `offset`, without its newline.
