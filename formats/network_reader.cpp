@@ -251,6 +251,8 @@ void Reader::raise(Code code, const std::string& detail, size_t offset, int line
   bool inside_word = !at_token && p < text_.size() && !is_space(text_[p]);
   size_t spot = at_token || inside_word ? p : begin;
   TextPosition at = in_.position(spot);
+  // A line given that is not the spot's (line 1 of a file that is only
+  // comments) gets no column.
   if (at.line != line) throw FileError(file_, line, message, near);
   throw FileError(file_, line, message, near, at.column, std::string(in_.line_text(spot)));
 }

@@ -1,4 +1,5 @@
-// Bad input to the tools: one clear line on stderr, exit status 1, no output file.
+// Bad input to the tools: one clear line on stderr (for a file error followed
+// by the line and a caret), exit status 1, no output file.
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
@@ -33,13 +34,15 @@ class BadInput : public ::testing::Test {
     ASSERT_EQ(made.exit_code, 0) << made.err;
     write_file(dir + "/ok.pat", pattern_file(2, 1, "0.5 1\n1"));
   }
-  // Runs elman-train with `args`, expects failure with `message` and no output.
-  void expect_refused(const std::string& args, const std::string& message) {
+  // Runs elman-train with `args`, expects failure with `message` and no output;
+  // returns stderr.
+  std::string expect_refused(const std::string& args, const std::string& message, int lines = 1) {
     auto r = run(tool_path("elman-train") + " --cycles 3 -o " + dir + "/out.net " + args);
     EXPECT_EQ(r.exit_code, 1) << args;
     EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), lines) << r.err;
     EXPECT_FALSE(exists(dir + "/out.net")) << args;
+    return r.err;
   }
   std::string dir;
 };
@@ -69,7 +72,9 @@ TEST_F(BadInput, RpropBlockSizeQuirk) {
 
 TEST_F(BadInput, NaNInPatterns) {
   write_file(dir + "/nan.pat", pattern_file(2, 1, "nan 1\n1"));
-  expect_refused("--net " + dir + "/net.net --patterns " + dir + "/nan.pat --learn-func JE_Rprop", "nan.pat");
+  // The pattern reader's error: file:line:col, the line, a caret under "nan".
+  EXPECT_EQ(expect_refused("--net " + dir + "/net.net --patterns " + dir + "/nan.pat --learn-func JE_Rprop", "nan.pat", 3),
+            dir + "/nan.pat:9:1: syntax error (near \"nan\")\nnan 1\n^\n");
 }
 
 TEST_F(BadInput, UnsupportedActivationFunction) {
