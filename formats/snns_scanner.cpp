@@ -99,10 +99,10 @@ std::optional<int> SnnsScanner::integer(int width) {
   bool saturated = false;
   while (is_digit(c) && used < width) {
     ++used;
-    if (!saturated) {
-      magnitude = magnitude * 10 + static_cast<unsigned>(c - '0');
-      if (magnitude > kMinMagnitude) saturated = true;
-    }
+    const unsigned digit = static_cast<unsigned>(c - '0');
+    // Checked before the step, so that 64 bits never wrap.
+    if (saturated || magnitude > (kMinMagnitude - digit) / 10) saturated = true;
+    else magnitude = magnitude * 10 + digit;
     c = get();
   }
   unget(c);

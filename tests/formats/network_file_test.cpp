@@ -354,6 +354,8 @@ TEST(NetworkFile, RefusesWithSnnsMessages) {
       {"missing trailer", header() + kUnitHead + "  1 |  | a | 1 | 0 | i | 1,1,0 |||\n", "Unexpected EOF", 0},
       {"malformed link", simple("     3 |      | 1 : 0.5\n"), "Syntax error", 0},
       {"unknown source", simple("     3 |      | 7: 0.5\n"), "Invalid unit number", 0},
+      // glibc's %d saturates at 64 bits and keeps the low 32: -1, not 1.
+      {"source past 2^64", simple("     3 |      | 18446744073709551617: 0.5\n"), "Invalid unit number: source -1", 0},
       {"duplicate link", simple("     3 |      | 1: 0.5, 1: 0.25\n"), "Creation of a link isn't permitted", 0},
       {"site on plain unit", simple("     3 | s1 | 1: 0.5\n"), "Current unit doesn't have sites", 0},
       {"no units", header() + "\n\nsite  definition section :\n", "No Units defined", 16},

@@ -61,6 +61,13 @@ TEST(SnnsScanner, IntegerOutOfRangeAsGlibcStoresIt) {
   EXPECT_EQ(SnnsScanner("99999999999999999999").integer(), -1);  // LLONG_MAX's low bits
   EXPECT_EQ(SnnsScanner("-99999999999999999999").integer(), 0);  // LLONG_MIN's low bits
   EXPECT_EQ(SnnsScanner("2147483648").integer(), -2147483647 - 1);
+  // Past 2^64 the digits must not wrap around: still LLONG_MAX, LLONG_MIN.
+  EXPECT_EQ(SnnsScanner("18446744073709551617").integer(), -1);
+  EXPECT_EQ(SnnsScanner("222222222222222008416").integer(), -1);
+  EXPECT_EQ(SnnsScanner("-18446744073709551617").integer(), 0);
+  EXPECT_EQ(SnnsScanner("9223372036854775807").integer(), -1);
+  EXPECT_EQ(SnnsScanner("-9223372036854775808").integer(), 0);
+  EXPECT_EQ(SnnsScanner("-9223372036854775807").integer(), 1);
 }
 
 TEST(SnnsScanner, IntegerFieldWidthCountsTheSign) {
