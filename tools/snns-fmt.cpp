@@ -74,10 +74,11 @@ const char* kDetails =
     "were read instead: a canonical layout that snns-fmt --keep-order leaves\n"
     "unchanged, but not what SNNS writes.\n"
     "\n"
-    "A file SNNS would refuse is refused with one line \"file:line: reason\" on\n"
-    "stderr and exit status 1; nothing is written for it. With -o a regular output\n"
-    "file is replaced atomically, or left as it was on any error; a device, a FIFO\n"
-    "or /dev/fd/N is written in place.\n";
+    "A file SNNS would refuse is refused with \"file:line:col: reason\" on stderr,\n"
+    "then the line and a caret under the spot, and exit status 1; nothing is\n"
+    "written for it. With -o a regular output file is replaced atomically, or\n"
+    "left as it was on any error; a device, a FIFO or /dev/fd/N is written in\n"
+    "place.\n";
 
 }  // namespace
 

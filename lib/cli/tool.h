@@ -1,6 +1,7 @@
 #pragma once
 // The frame every tool's main runs in: --help and --version, option errors,
-// and one line on stderr with exit status 1 for any failure.
+// and one line on stderr with exit status 1 for any failure (for a file
+// error that line is followed by the offending line and a caret).
 #include <boost/program_options.hpp>
 #include <functional>
 #include <string>
