@@ -116,7 +116,7 @@ TEST(CExport, StatesAreIndependentAndResetRestartsTheSequence) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(ElmanExport, RefusesBadNamesFormatsAndNetsWithOneLine) {
+TEST(ElmanExport, RefusesBadNamesFormatsAndNetsWithOneMessage) {
   const std::string dir = test_support::temp_dir();
   const std::string net = make_net(kShapes[0], dir, 9);
   const std::string exporter = tool_path("elman-export") + " --net ";
@@ -129,7 +129,9 @@ TEST(ElmanExport, RefusesBadNamesFormatsAndNetsWithOneLine) {
   test_support::write_file(dir + "/broken.net", "SNNS network definition file V1.4-3D\nno. of units : x\n");
   const auto broken = run(exporter + dir + "/broken.net --format c --name n -o " + dir);
   EXPECT_EQ(broken.exit_code, 1);
-  EXPECT_NE(broken.err.find(dir + "/broken.net:"), std::string::npos) << broken.err;
+  // A file error is the readers' diagnostic: the line and column, the line itself, a caret.
+  EXPECT_EQ(broken.err, dir + "/broken.net:2:1: Syntax error: expected \": <number>\" after \"no. of units\" "
+                              "(near \"no. of units : x\")\nno. of units : x\n^\n");
   // SNNS's reader takes "nan" and out-of-range weights; an export would carry them.
   std::string text = test_support::read_file(net);
   const size_t weight = text.find(":", text.find("source:weight") + 14);
@@ -141,7 +143,7 @@ TEST(ElmanExport, RefusesBadNamesFormatsAndNetsWithOneLine) {
   EXPECT_NE(nan.err.find("nan.net: unit "), std::string::npos) << nan.err;
   EXPECT_NE(nan.err.find("is not finite: cannot export"), std::string::npos) << nan.err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/n.onnx"));
-  for (const auto* r : {&bad_name, &bad_format, &broken, &nan})
+  for (const auto* r : {&bad_name, &bad_format, &nan})
     EXPECT_EQ(std::count(r->err.begin(), r->err.end(), '\n'), 1) << r->err;
   EXPECT_FALSE(std::filesystem::exists(dir + "/n.c"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/n.h"));
