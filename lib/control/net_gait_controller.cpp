@@ -14,6 +14,17 @@ void check_gait_net(const elman::ElmanNetwork& net, const std::string& name) {
                                 std::to_string(net.inputs.size()) + " and " + std::to_string(net.outputs.size()));
 }
 
+robot::Angles decode_outputs(const GaitIo& io, const std::vector<float>& outputs, double time) {
+  GaitOutputs out{};
+  for (int i = 0; i < kGaitOutputs; ++i) {
+    if (!std::isfinite(outputs[i]))
+      throw std::runtime_error("net output " + std::to_string(i + 1) + " is not finite at t = " +
+                               std::to_string(time) + " s");
+    out[i] = outputs[i];
+  }
+  return io.decode(out);
+}
+
 NetGaitController::NetGaitController(const elman::ElmanNetwork& net, const GaitIo& io,
                                      const NetGaitControllerOptions& options)
     : net_(net),
@@ -29,14 +40,7 @@ robot::Angles NetGaitController::targets(const robot::Observation& observation) 
   const GaitInputs in = io_.encode(noise_(observation.angles), observation.bumpers);
   std::copy(in.begin(), in.end(), inputs_.begin());
   elman::je_order_step(net_, state_, inputs_.data(), outputs_.data());
-  GaitOutputs out{};
-  for (int i = 0; i < kGaitOutputs; ++i) {
-    if (!std::isfinite(outputs_[i]))
-      throw std::runtime_error("net output " + std::to_string(i + 1) + " is not finite at t = " +
-                               std::to_string(observation.time) + " s");
-    out[i] = outputs_[i];
-  }
-  return io_.decode(out);
+  return decode_outputs(io_, outputs_, observation.time);
 }
 
 }  // namespace control

@@ -39,4 +39,8 @@ class NetGaitController : public robot::GaitController {
 // Checks the shape a gait net needs; throws std::invalid_argument naming `name`.
 void check_gait_net(const elman::ElmanNetwork& net, const std::string& name);
 
+// A gait net's 12 outputs as joint targets (GaitIo::decode), for every net
+// controller; throws std::runtime_error when one is not finite at `time` (s).
+robot::Angles decode_outputs(const GaitIo& io, const std::vector<float>& outputs, double time);
+
 }  // namespace control

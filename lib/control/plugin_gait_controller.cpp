@@ -3,7 +3,6 @@
 #include <dlfcn.h>
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -48,14 +47,7 @@ robot::Angles PluginGaitController::targets(const robot::Observation& observatio
   const GaitInputs in = io_.encode(noise_(observation.angles), observation.bumpers);
   std::copy(in.begin(), in.end(), inputs_.begin());
   entry_.step(state_.data(), inputs_.data(), outputs_.data());
-  GaitOutputs out{};
-  for (int i = 0; i < kGaitOutputs; ++i) {
-    if (!std::isfinite(outputs_[i]))
-      throw std::runtime_error("net output " + std::to_string(i + 1) + " is not finite at t = " +
-                               std::to_string(observation.time) + " s");
-    out[i] = outputs_[i];
-  }
-  return io_.decode(out);
+  return decode_outputs(io_, outputs_, observation.time);
 }
 
 }  // namespace control
