@@ -46,13 +46,7 @@ for _ in $(seq 1 50); do
 done
 munge_works || skip "munged does not answer: $(tail -n 1 "$dir/munge/munged.err")"
 
-free_port() {
-  local port
-  while :; do
-    port=$((20000 + RANDOM % 40000))
-    (exec 3<> "/dev/tcp/127.0.0.1/$port") 2> /dev/null || { echo "$port"; return; }
-  done
-}
+. "$(dirname "$0")/free-port.sh"
 host=$(hostname -s)
 ctld_port=$(free_port)
 node_port=$(free_port)

@@ -51,14 +51,7 @@ if [ "$(id -u)" = 0 ] && [ ! -d /run/sshd ]; then
           sh -c 'mount -t tmpfs -o mode=0755 sshd-run /run && mkdir /run/sshd && exec "$@"' sh)
 fi
 
-# A port nobody listens on (the connection is refused).
-free_port() {
-  local port
-  while :; do
-    port=$((20000 + RANDOM % 40000))
-    (exec 3<> "/dev/tcp/127.0.0.1/$port") 2> /dev/null || { echo "$port"; return; }
-  done
-}
+. "$(dirname "$0")/free-port.sh"
 
 ports=()
 for i in $(seq 1 "$count"); do
