@@ -9,6 +9,10 @@
 
 namespace elman {
 
+// `net` is the file's net as read, before any training: a trainer works on a
+// copy of it, so after training `net` no longer describes the trained net.
+// The trained net is saved with net_text, which takes everything else (names,
+// positions, functions) from `file`.
 struct LoadedNet {
   std::string name;  // for messages
   snns::NetworkFile file;

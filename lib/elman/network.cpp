@@ -203,6 +203,16 @@ NetState ElmanNetwork::loaded_state() const {
 }
 
 void ElmanNetwork::store(const NetState& state, snns::NetworkFile& file) const {
+  // A net stored into another file's layout would write past its units or
+  // under the wrong links; the shape is checked, link by link.
+  bool same = static_cast<int>(file.units.size()) == unit_count;
+  for (int u = 0; same && u < unit_count; ++u) {
+    const auto& links = file.units[u].links;
+    same = static_cast<int>(links.size()) == link_begin[u + 1] - link_begin[u];
+    for (int l = link_begin[u]; same && l < link_begin[u + 1]; ++l)
+      same = links[l - link_begin[u]].source == link_src[l] + 1;
+  }
+  if (!same) throw std::logic_error("ElmanNetwork::store: the file is not the one this net was made from");
   for (int u = 0; u < unit_count; ++u) {
     snns::Unit& unit = file.units[u];
     unit.act = state.act[u];

@@ -51,8 +51,9 @@ struct ElmanNetwork {
   NetState loaded_state() const;
 
   // Writes weights, biases, initial activations and the state's activations
-  // back into `file` (which must be the file this net was made from);
-  // everything else is left as it is.
+  // back into `file`, which must be the file this net was made from (or a
+  // copy): same units, same links (std::logic_error otherwise); everything
+  // else is left as it is.
   void store(const NetState& state, snns::NetworkFile& file) const;
 };
 
