@@ -32,7 +32,9 @@ configure_file(cmake/version.h.in ${CMAKE_BINARY_DIR}/generated/project_version.
 add_subdirectory(formats)
 add_subdirectory(lib)
 add_subdirectory(tools)
-add_subdirectory(bench)
+if(NOT SANITIZE)  # benchmarks time the release build only
+  add_subdirectory(bench)
+endif()
 if(BUILD_TESTING)
   enable_testing()
   add_subdirectory(tests)

@@ -17,6 +17,10 @@ target_compile_definitions(test_support PUBLIC
 # test program DIR_tests, its tests get the CTest label LABEL.
 function(add_suite dir label)
   cmake_parse_arguments(SUITE "WHOLE" "" "LIBS;TOOLS" ${ARGN})
+  # .ci/run's sanitizer build runs only these labels: the others are not built.
+  if(SANITIZE AND NOT label MATCHES "^(unit|interop)$")
+    return()
+  endif()
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   if(NOT sources)
     return()
