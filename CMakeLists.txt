@@ -16,7 +16,9 @@ option(BUILD_TESTING "Build the GoogleTest suites" ON)
 # contraction, no fast-math, no flush-to-zero (see shared/snns/ELMAN.md).
 add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
 if(SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -Og -g1: a third of -O2 -g's compile time under the sanitizers, with line
+  # numbers in their reports (.ci/run builds this once per run).
+  add_compile_options(-Og -g1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(FUZZ)
