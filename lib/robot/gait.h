@@ -40,6 +40,9 @@ class Gait {
   PawPoint paw_target(int leg, double t) const;
   // True when `leg` is in its stance half at time t.
   bool in_stance(int leg, double t) const;
+  // Where `leg` is in its cycle at time t, in [0, 1): stance below 0.5, the
+  // swing rising to 0.75 and descending after.
+  double phase(int leg, double t) const { return leg_time(leg, t) / options_.period; }
 
  private:
   double leg_time(int leg, double t) const;  // in [0, T)

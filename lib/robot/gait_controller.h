@@ -2,6 +2,7 @@
 // What a gait controller sees and returns once per control step: the teacher
 // (ellipse + IK) implements it, and so does control::NetGaitController.
 #include "lib/robot/robot_model.h"
+#include "lib/robot/simulation.h"
 
 namespace robot {
 
@@ -10,6 +11,7 @@ struct Observation {
   double time = 0;   // gait time t = c · control step, s
   Angles angles{};   // measured joint angles at t, rad
   Bumpers bumpers{}; // paw contact in the last physics step
+  Imu imu{};         // body attitude and rates at t
 };
 
 class GaitController {

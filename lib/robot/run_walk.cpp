@@ -41,6 +41,7 @@ WalkSummary run_walk(const RobotModel& model, const RunOptions& options, GaitCon
     obs.time = c * options.control_step;
     obs.angles = sim.joint_angles();
     obs.bumpers = sim.bumpers();
+    obs.imu = body_imu(sim);
     const Angles targets = controller.targets(obs);
     for (double a : targets)
       if (!std::isfinite(a)) throw std::runtime_error("controller returned a non-finite target at t = " +

@@ -97,9 +97,14 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
   if (!(c.stiffness > 0) || !(c.damping >= 0)) throw std::invalid_argument("contact stiffness must be positive");
   if (options.quick_step_iterations < 1) throw std::invalid_argument("quickStep iterations must be at least 1");
   if (!(options.payload >= 0)) throw std::invalid_argument("payload must not be negative");
-  if (!std::isfinite(options.push.impulse) ||
-      std::abs(options.push.impulse) / (model.body_mass + options.payload) > options.max_speed / 2)
-    throw std::invalid_argument("push impulse too large (it alone would make the state diverge)");
+  for (std::size_t i = 0; i < options.pushes.size(); ++i) {
+    const LateralPush& push = options.pushes[i];
+    if (!std::isfinite(push.impulse) ||
+        std::abs(push.impulse) / (model.body_mass + options.payload) > options.max_speed / 2)
+      throw std::invalid_argument("push impulse too large (it alone would make the state diverge)");
+    if (!std::isfinite(push.time) || (i > 0 && push.time < options.pushes[i - 1].time))
+      throw std::invalid_argument("push times must be in order");
+  }
   if (!(options.motor_scale >= 0)) throw std::invalid_argument("motor scale must not be negative");
   if (!(options.rough.max_height >= 0)) throw std::invalid_argument("rough floor height must not be negative");
   for (double a : start_pose)
@@ -282,10 +287,8 @@ void Simulation::step() {
   Ode& o = *ode_;
   const double h = options_.physics_step;
   const double t = time();
-  if (!push_done_ && options_.push.time >= 0 && t + h / 2 >= options_.push.time) {
-    dBodyAddForce(o.body, 0, 0, options_.push.impulse / h);
-    push_done_ = true;
-  }
+  for (; next_push_ < options_.pushes.size() && t + h / 2 >= options_.pushes[next_push_].time; ++next_push_)
+    if (options_.pushes[next_push_].time >= 0) dBodyAddForce(o.body, 0, 0, options_.pushes[next_push_].impulse / h);
   bumpers_ = {};
   body_contact_ = false;
   contact_points_ = 0;
@@ -347,6 +350,11 @@ Pose pose_of(dBodyID b) {
 
 Pose Simulation::body_pose() const { return pose_of(ode_->body); }
 
+std::array<double, 3> Simulation::body_angular_velocity() const {
+  const dReal* w = dBodyGetAngularVel(ode_->body);
+  return {w[0], w[1], w[2]};
+}
+
 std::vector<LinkPose> Simulation::link_poses() const {
   static const char* const link_names[3] = {"thigh", "shin", "paw"};
   std::vector<LinkPose> poses;
@@ -363,6 +371,18 @@ Attitude attitude(const Pose& pose) {
   const double fx = -R[0], fy = -R[3], fz = -R[6];
   const double ly = R[5];
   return {std::asin(std::clamp(ly, -1.0, 1.0)), std::asin(std::clamp(fy, -1.0, 1.0)), std::atan2(fz, -fx)};
+}
+
+Imu body_imu(const Simulation& sim) {
+  const Pose pose = sim.body_pose();
+  const Attitude a = attitude(pose);
+  const std::array<double, 3> w = sim.body_angular_velocity();
+  const auto& R = pose.rotation;
+  // Roll is a right-hand turn about the forward axis (body -x), pitch (nose
+  // up) a left-hand one about the left axis (body +z).
+  const double roll_rate = -(w[0] * R[0] + w[1] * R[3] + w[2] * R[6]);
+  const double pitch_rate = -(w[0] * R[2] + w[1] * R[5] + w[2] * R[8]);
+  return {a.roll, a.pitch, roll_rate, pitch_rate};
 }
 
 }  // namespace robot

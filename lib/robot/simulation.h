@@ -57,7 +57,7 @@ struct SimulationOptions {
   // Disturbances.
   double payload = 0;        // kg added to the body
   double motor_scale = 1;    // multiplies every motor's maximum force
-  LateralPush push;
+  std::vector<LateralPush> pushes;  // in time order
   RoughFloor rough;
   // A body faster than this has blown up: step() stops with SimulationError
   // while the state is still finite (ODE itself would abort on NaN).
@@ -113,6 +113,8 @@ class Simulation {
   // process-wide, so they include other Simulations running meanwhile.
   long solver_messages() const;
   Pose body_pose() const;
+  // The body's angular velocity, rad/s, world frame.
+  std::array<double, 3> body_angular_velocity() const;
   std::vector<LinkPose> link_poses() const;
 
  private:
@@ -126,7 +128,7 @@ class Simulation {
   SimulationOptions options_;
   std::unique_ptr<Ode> ode_;
   long steps_ = 0;
-  bool push_done_ = false;
+  std::size_t next_push_ = 0;  // index into options_.pushes
   Bumpers bumpers_{};
   bool body_contact_ = false;
   int contact_points_ = 0;
@@ -140,5 +142,12 @@ struct Attitude {
   double roll, pitch, yaw;
 };
 Attitude attitude(const Pose& pose);
+
+// What an IMU on the body reads (gyro rates about the same axes as the angles).
+struct Imu {
+  double roll = 0, pitch = 0;            // rad, as attitude()
+  double roll_rate = 0, pitch_rate = 0;  // rad/s, positive in the direction of roll and pitch
+};
+Imu body_imu(const Simulation& sim);
 
 }  // namespace robot

@@ -21,20 +21,15 @@ Teacher::Teacher(const RobotModel& model, const TeacherOptions& options)
   start_pose_ = targets_at(0);
 }
 
-Angles Teacher::targets_at(double t) {
-  long long key = 0;
-  if (options_.tabulate) {
-    key = std::llround(std::fmod(t, options_.gait.period) * 1e6);
-    if (const auto hit = table_.find(key); hit != table_.end()) return hit->second;
-  }
+Angles solve_legs(Ik& ik, const std::array<PawPoint, kLegs>& paws, double t, double max_sole_error,
+                  IkStatistics& statistics) {
   Angles a{};
   for (int leg = 0; leg < kLegs; ++leg) {
-    const PawPoint target = gait_.paw_target(leg, t);
-    const LegIkResult r = ik_.solve(leg, target);
-    ++statistics_.solves;
-    statistics_.evaluations += r.evaluations;
-    statistics_.max_sole_error = std::max(statistics_.max_sole_error, r.sole_error);
-    if (r.sole_error > options_.max_sole_error) {
+    const LegIkResult r = ik.solve(leg, paws[leg]);
+    ++statistics.solves;
+    statistics.evaluations += r.evaluations;
+    statistics.max_sole_error = std::max(statistics.max_sole_error, r.sole_error);
+    if (r.sole_error > max_sole_error) {
       std::ostringstream s;
       s << "IK missed the " << leg_name(leg) << " paw target at t = " << t << " s by " << r.sole_error * 1000
         << " mm";
@@ -42,6 +37,18 @@ Angles Teacher::targets_at(double t) {
     }
     for (int j = 0; j < kJointsPerLeg; ++j) a[joint_index(leg, j)] = r.angles[j];
   }
+  return a;
+}
+
+Angles Teacher::targets_at(double t) {
+  long long key = 0;
+  if (options_.tabulate) {
+    key = std::llround(std::fmod(t, options_.gait.period) * 1e6);
+    if (const auto hit = table_.find(key); hit != table_.end()) return hit->second;
+  }
+  std::array<PawPoint, kLegs> paws;
+  for (int leg = 0; leg < kLegs; ++leg) paws[leg] = gait_.paw_target(leg, t);
+  const Angles a = solve_legs(ik_, paws, t, options_.max_sole_error, statistics_);
   if (options_.tabulate) table_.emplace(key, a);
   return a;
 }

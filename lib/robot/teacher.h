@@ -25,6 +25,12 @@ struct IkStatistics {
   double max_sole_error = 0;  // m
 };
 
+// The joint angles that put the four paw soles on `paws` (relative to the
+// hips) at gait time t, counted into `statistics`. Throws std::runtime_error
+// when the IK misses a target by more than max_sole_error (m).
+Angles solve_legs(Ik& ik, const std::array<PawPoint, kLegs>& paws, double t, double max_sole_error,
+                  IkStatistics& statistics);
+
 class Teacher : public GaitController {
  public:
   // Checks the whole cycle with the closed-form IK first, so an unreachable

@@ -120,13 +120,18 @@ TEST(Walk, LateralPushRollsTheBodyAndAHardOneTopplesIt) {
   const RobotModel m;
   Teacher teacher(m, TeacherOptions{});
   RunOptions o = short_run(teacher, 40);
-  o.simulation.push.time = 0.5;
   const WalkSummary plain = run_walk(m, o, teacher);
-  o.simulation.push.impulse = 4.0;  // N·s toward +z
+  o.simulation.pushes = {{0.5, 4.0}};  // N·s toward +z
   const WalkSummary pushed = run_walk(m, o, teacher);
   EXPECT_GT(pushed.max_roll, plain.max_roll + 2);
   EXPECT_FALSE(pushed.fell);
-  o.simulation.push.impulse = 30.0;  // KNOWN-GOOD §8: 10-60 N·s fall within about 1 s
+  // A second push is a second disturbance: the walk differs from the one push's.
+  o.simulation.pushes = {{0.5, 4.0}, {1.5, -4.0}};
+  const WalkSummary twice = run_walk(m, o, teacher);
+  EXPECT_NE(twice.lateral_drift, pushed.lateral_drift);
+  o.simulation.pushes = {{1.5, -4.0}, {0.5, 4.0}};
+  EXPECT_THROW(run_walk(m, o, teacher), std::invalid_argument);
+  o.simulation.pushes = {{0.5, 30.0}};  // KNOWN-GOOD §8: 10-60 N·s fall within about 1 s
   const WalkSummary toppled = run_walk(m, o, teacher);
   EXPECT_TRUE(toppled.fell);
   EXPECT_GT(toppled.fall_time, 0.5);

@@ -1,0 +1,79 @@
+#include "lib/robot/reflex_teacher.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace robot {
+namespace {
+
+// Whole in stance, fading out to the top of the swing and back in for the
+// touchdown, so that the targets have no jump.
+double offset_weight(double phase) { return phase < 0.5 ? 1 : std::abs(phase - 0.75) / 0.25; }
+
+// Powell's warm start misses offset targets near the end of the stance by
+// up to 7 mm (measured); the closed form is exact wherever they go.
+IkOptions closed_form(IkOptions ik) {
+  ik.method = IkMethod::Analytic;
+  return ik;
+}
+
+}  // namespace
+
+ReflexTeacher::ReflexTeacher(const RobotModel& model, const TeacherOptions& teacher, const ReflexOptions& reflex)
+    : model_(model), teacher_(teacher), reflex_(reflex), gait_(teacher.gait), ik_(model, closed_form(teacher.ik)) {
+  if (!(reflex.roll_gain >= 0 && reflex.pitch_gain >= 0 && reflex.rate_time >= 0 && reflex.max_offset >= 0))
+    throw std::invalid_argument("reflex gains, rate time and largest offset must not be negative");
+  const Teacher nominal(model, teacher);  // checks the ellipse itself
+  start_pose_ = nominal.start_pose();
+  const int samples = 200;
+  for (int leg = 0; leg < kLegs; ++leg)
+    for (int i = 0; i < samples; ++i) {
+      const double t = teacher.gait.period * i / samples;
+      for (double dy : {-reflex.max_offset, reflex.max_offset}) {
+        PawPoint p = gait_.paw_target(leg, t);
+        p.y += offset_weight(gait_.phase(leg, t)) * dy;
+        try {
+          analytic_leg_ik(model, leg, p);
+        } catch (const std::domain_error& e) {
+          throw std::invalid_argument("reflex offset " + std::to_string(dy * 100) + " cm cannot be followed: " +
+                                      e.what());
+        }
+      }
+    }
+  for (int leg = 0; leg < kLegs; ++leg) last_y_[leg] = gait_.paw_target(leg, 0).y;
+}
+
+Angles ReflexTeacher::targets(const Observation& obs) {
+  const double t = obs.time;
+  const double roll = obs.imu.roll + reflex_.rate_time * obs.imu.roll_rate;
+  const double pitch = obs.imu.pitch + reflex_.rate_time * obs.imu.pitch_rate;
+  std::array<PawPoint, kLegs> paws;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    PawPoint p = gait_.paw_target(leg, t);
+    const double phase = gait_.phase(leg, t);
+    const double weight = offset_weight(phase);
+    const double side = is_left(leg) ? 1 : -1, end = is_front(leg) ? 1 : -1;
+    const double dy = reflex_.roll_gain * roll * side + reflex_.pitch_gain * pitch * end;
+    p.y += weight * std::clamp(dy, -reflex_.max_offset, reflex_.max_offset);
+    if (phase < 0.5) {
+      touchdown_y_[leg].reset();
+    } else if (reflex_.touchdown) {
+      if (phase > 0.75 && obs.bumpers[leg] && !touchdown_y_[leg]) touchdown_y_[leg] = last_y_[leg];
+      if (touchdown_y_[leg]) p.y = std::max(p.y, *touchdown_y_[leg]);
+    }
+    paws[leg] = p;
+    last_y_[leg] = p.y;
+  }
+  try {
+    return solve_legs(ik_, paws, t, teacher_.max_sole_error, statistics_);
+  } catch (const std::domain_error&) {
+    // Only a touchdown height held while the paw moves on can leave the
+    // legs' reach (the offsets were checked): the ellipse then.
+    for (int leg = 0; leg < kLegs; ++leg) paws[leg] = gait_.paw_target(leg, t);
+    return solve_legs(ik_, paws, t, teacher_.max_sole_error, statistics_);
+  }
+}
+
+}  // namespace robot

@@ -1,0 +1,59 @@
+#pragma once
+// A closed-loop teacher: the paper's ellipse (Teacher) with two reflexes an
+// animal or a legged robot uses, so that its targets depend on the state the
+// robot is in, not only on the gait clock (issue 13: an open-loop teacher's
+// label is the same in a disturbed state as in the nominal one).
+//
+//  - Posture: every stance paw target moves up (the leg shortens) on the
+//    side and at the end of the body that is high, and down where it is low:
+//      dy = clamp(roll_gain · r · side + pitch_gain · p · end, ±max_offset),
+//    r = roll + rate_time · roll rate, p = pitch + rate_time · pitch rate,
+//    side = +1 for the left legs, -1 for the right; end = +1 front, -1 rear.
+//    A swing paw's offset fades out to the top of its swing and back in to
+//    its touchdown, so that no target jumps.
+//    The legs' IK is the closed form (IkMethod::Analytic).
+//  - Touchdown: a paw whose bumper closes in the descending half of its swing
+//    stops descending: its target keeps the height it had when contact came
+//    until its stance begins.
+#include <array>
+#include <optional>
+
+#include "lib/robot/teacher.h"
+
+namespace robot {
+
+// Defaults measured on 16 walks of 60 s per setting (notes of issue 13): roll
+// 0.1 with rates 0.1 s took the teacher from about half to 13 of 16 walks
+// surviving 7 N·s pushes and to 16 of 16 on the 5 mm floor; a pitch gain of
+// 0.2 with the rates made the undisturbed walk fall, 0.05 keeps it.
+struct ReflexOptions {
+  double roll_gain = 0.1;    // m per rad: about levels the body across the 0.2 m hip track
+  double pitch_gain = 0.05;  // m per rad (a quarter of levelling over the 0.4 m hip base)
+  double rate_time = 0.1;    // s, weight of the rates (damping)
+  double max_offset = 0.02;  // m, within the legs' reach on the whole cycle
+  bool touchdown = true;
+};
+
+class ReflexTeacher : public GaitController {
+ public:
+  // Throws std::invalid_argument when the gait, or the gait with the paws
+  // max_offset higher or lower, cannot be followed, or for negative options.
+  ReflexTeacher(const RobotModel& model, const TeacherOptions& teacher, const ReflexOptions& reflex);
+  // Uses the observation's IMU and bumpers; remembers touchdowns between calls.
+  Angles targets(const Observation& observation) override;
+  const Angles& start_pose() const { return start_pose_; }
+  const IkStatistics& statistics() const { return statistics_; }
+
+ private:
+  RobotModel model_;
+  TeacherOptions teacher_;
+  ReflexOptions reflex_;
+  Gait gait_;
+  Ik ik_;
+  Angles start_pose_{};
+  IkStatistics statistics_;
+  std::array<std::optional<double>, kLegs> touchdown_y_;  // m, held until stance
+  std::array<double, kLegs> last_y_{};                    // m, last target height
+};
+
+}  // namespace robot
