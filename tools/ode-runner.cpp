@@ -22,6 +22,8 @@
 #include "lib/control/trials.h"
 #include "lib/control/walk_setup.h"
 #include "lib/elman/files.h"
+#include "formats/pattern_file.h"
+#include "formats/timestamp.h"
 
 namespace {
 
@@ -38,6 +40,15 @@ const char* const kDetails =
     "--format c --name NAME) and compiled into NAME.so, e.g.\n"
     "cc -std=c99 -O2 -ffp-contract=off -shared -fPIC NAME.c -o NAME.so -lm;\n"
     "it walks exactly as the .net does.\n"
+    "The reflex controller: the paper's ellipse with a posture reflex (stance paws\n"
+    "higher on the high side and end of the body, by roll and pitch and their\n"
+    "rates, --reflex-*) and touchdown on contact (a paw whose bumper closes while\n"
+    "it descends stays at that height until its stance; --no-touchdown).\n"
+    "--label-patterns: the patterns ode-teacher would write for each visited state\n"
+    "(a net's walk: in its input layout), with the outputs the labelling teacher\n"
+    "(--labels-from) gives for that state, however the robot was moved: the\n"
+    "net's targets (DAgger; --beta mixes in the teacher's), or the teacher's own\n"
+    "plus --command-noise (DART). A walk's patterns end where it falls.\n"
     "A trial \"walks\" when it does not fall and covers at least 90% of the\n"
     "distance the teacher walks undisturbed under the same robot and gait\n"
     "options (run once for that reference). Trials use seeds S..S+N-1.\n"
@@ -92,10 +103,12 @@ void run(const po::variables_map& vm) {
                           : !net_files.empty()   ? "net"
                           : !plugin_files.empty() ? "plugin"
                                                   : "ellipse";
-  if (kind_name != "net" && kind_name != "plugin" && kind_name != "ellipse")
-    throw cli::UsageError("--controller must be net, plugin or ellipse (near \"" + kind_name + "\")");
+  if (kind_name != "net" && kind_name != "plugin" && kind_name != "ellipse" && kind_name != "reflex")
+    throw cli::UsageError("--controller must be net, plugin, ellipse or reflex (near \"" + kind_name + "\")");
   const bool plugins = kind_name == "plugin";
-  const ControllerKind kind = kind_name == "ellipse" ? ControllerKind::Teacher : ControllerKind::Net;
+  const ControllerKind kind = kind_name == "ellipse"  ? ControllerKind::Teacher
+                              : kind_name == "reflex" ? ControllerKind::Reflex
+                                                      : ControllerKind::Net;
   if (kind_name == "net" && net_files.empty()) throw cli::UsageError("--controller net needs --net FILE");
   if (plugins && plugin_files.empty()) throw cli::UsageError("--controller plugin needs --plugin FILE.so");
   if (kind_name != "net" && !net_files.empty()) throw cli::UsageError("--net is for --controller net");
@@ -109,7 +122,25 @@ void run(const po::variables_map& vm) {
     throw cli::UsageError("--context-init: a plugin starts from the contexts it was exported with");
   setup.disturbances.sensor_noise_deg = vm["sensor-noise"].as<double>();
   if (!(setup.disturbances.sensor_noise_deg >= 0)) throw cli::UsageError("--sensor-noise must not be negative");
+  setup.disturbances.imu_noise_deg = vm["imu-noise"].as<double>();
+  if (!(setup.disturbances.imu_noise_deg >= 0)) throw cli::UsageError("--imu-noise must not be negative");
   options.threads = vm["threads"].as<int>();
+  options.label_patterns = vm.count("label-patterns") > 0;
+  const std::string labeller = vm["labels-from"].as<std::string>();
+  if (labeller != "ellipse" && labeller != "reflex")
+    throw cli::UsageError("--labels-from must be ellipse or reflex (near \"" + labeller + "\")");
+  options.labeller = labeller == "reflex" ? ControllerKind::Reflex : ControllerKind::Teacher;
+  if (kind != ControllerKind::Net && vm["labels-from"].defaulted()) options.labeller = kind;
+  if (kind != ControllerKind::Net && options.labeller != kind)
+    throw cli::UsageError("--labels-from: a teacher's walk is labelled by itself (--controller " + kind_name + ")");
+  options.beta = vm["beta"].as<double>();
+  if (!(options.beta >= 0 && options.beta <= 1)) throw cli::UsageError("--beta must be in [0, 1]");
+  if (options.beta > 0 && !options.label_patterns) throw cli::UsageError("--beta needs --label-patterns");
+  if (options.beta > 0 && kind != ControllerKind::Net) throw cli::UsageError("--beta is for --controller net or plugin");
+  options.label_imu = vm.count("label-imu") > 0;
+  if (options.label_imu && kind == ControllerKind::Net)
+    throw cli::UsageError("--label-imu is for the teachers: a net's patterns follow its input count");
+  const control::SelectBy select_by = control::select_by_name(vm["best-by"].as<std::string>());
 
   std::vector<control::GaitNet> nets;
   for (const NetFile& f : net_files) {
@@ -123,6 +154,12 @@ void run(const po::variables_map& vm) {
   const int controllers = kind == ControllerKind::Net ? static_cast<int>(nets.size()) : 1;
   for (int c = 0; c < controllers; ++c)
     for (int t = 0; t < trials; ++t) specs.push_back({kind, kind == ControllerKind::Net ? c : -1, t, setup.seed + t});
+  if (options.label_patterns && kind == ControllerKind::Net && nets.size() > 1) {
+    const std::size_t inputs = nets.front().plugin ? nets.front().plugin->entry().inputs : nets.front().net.inputs.size();
+    for (const control::GaitNet& n : nets)
+      if ((n.plugin ? n.plugin->entry().inputs : n.net.inputs.size()) != inputs)
+        throw cli::UsageError("--label-patterns: the nets have different input counts (" + n.name + ")");
+  }
   options.record = vm.count("record") > 0;
   if (options.record && specs.size() != 1) throw cli::UsageError("--record needs a single walk (one controller, one trial)");
 
@@ -164,10 +201,21 @@ void run(const po::variables_map& vm) {
     cli::write_output(vm["summary"].as<std::string>(), tsv);
   }
   if (options.record) cli::write_output(vm["record"].as<std::string>(), results.front().trajectory);
-  if (vm.count("selection")) cli::write_output(vm["selection"].as<std::string>(), control::selection_tsv(rows));
+  if (options.label_patterns) {
+    const int inputs = kind != ControllerKind::Net ? (options.label_imu ? control::kGaitImuInputs : control::kGaitInputs)
+                       : nets.front().plugin       ? nets.front().plugin->entry().inputs
+                                                   : static_cast<int>(nets.front().net.inputs.size());
+    const snns::PatternSet set = control::label_pattern_set(results, inputs);
+    if (set.patterns.empty()) throw std::runtime_error("--label-patterns: every walk fell at once; nothing written");
+    cli::write_output(vm["label-patterns"].as<std::string>(), snns::write_pattern_file(set, snns::generated_at_now()));
+  }
+  if (vm.count("selection"))
+    cli::write_output(vm["selection"].as<std::string>(), control::selection_tsv(rows, select_by));
   if (vm.count("best")) {
-    const int best = control::select_best(rows);
-    if (best < 0) throw std::runtime_error("--best: every net fell; nothing written");
+    const int best = control::select_best(rows, select_by);
+    if (best < 0)
+      throw std::runtime_error(select_by == control::SelectBy::Walks ? "--best: no net walked; nothing written"
+                                                                     : "--best: every net fell; nothing written");
     const NetFile& chosen = net_files[rows[best].net];
     std::fprintf(stderr, "best: %s (%.3f m)\n", chosen.path.c_str(), rows[best].mean_distance());
     cli::write_output(vm["best"].as<std::string>(), chosen.text);
@@ -181,7 +229,9 @@ int main(int argc, char** argv) {
   // clang-format off
   options.add_options()
     ("net", po::value<std::vector<std::string>>(), "trained Elman net (.net, - = stdin); repeat to compare several")
-    ("controller", po::value<std::string>(), "net, plugin or ellipse (default: net with --net, plugin with --plugin)")
+    ("controller", po::value<std::string>(),
+     "net, plugin, ellipse (the paper's teacher) or reflex (the closed-loop teacher; default: net with --net, "
+     "plugin with --plugin)")
     ("plugin", po::value<std::vector<std::string>>(),
      "a net exported by elman-export --format c --name NAME, compiled into NAME.so (repeatable)")
     ("duration", po::value<double>()->default_value(300), "gait seconds per walk (after settling)")
@@ -189,9 +239,23 @@ int main(int argc, char** argv) {
     ("context-init", po::value<std::string>()->default_value("file"),
      "context units start from the net file's activations ('file', as SNNS) or from VALUE (the paper's 0.2)")
     ("sensor-noise", po::value<double>()->default_value(0), "Gaussian SD (deg) on the angles the net sees")
+    ("imu-noise", po::value<double>()->default_value(0),
+     "Gaussian SD on the IMU a 20-input net sees (deg on roll and pitch, deg/s on their rates)")
+    ("label-patterns", po::value<std::string>(),
+     "write every visited state with the teacher's label as SNNS patterns, all walks in trial order, each up to "
+     "a fall (DAgger with a net, DART with a teacher and --command-noise)")
+    ("labels-from", po::value<std::string>()->default_value("ellipse"),
+     "the teacher that labels a net's walk: ellipse or reflex (a teacher's walk: itself)")
+    ("beta", po::value<double>()->default_value(0),
+     "with --label-patterns: probability per control step that the teacher's targets are executed instead of "
+     "the net's (DAgger's mixture)")
+    ("label-imu", "a teacher's --label-patterns with the 20 IMU inputs")
     ("summary", po::value<std::string>(), "TSV, one row per trial (- = stdout)")
     ("record", po::value<std::string>(), "full trajectory TSV of the walk (one walk only)")
-    ("best", po::value<std::string>(), "write the net that walks farthest without falling here")
+    ("best", po::value<std::string>(), "write the net --best-by chooses here")
+    ("best-by", po::value<std::string>()->default_value("distance"),
+     "distance: the net that walks farthest without falling; walks: the one with the most walking trials, then "
+     "the fewest falls, then the farthest (for disturbed walks)")
     ("selection", po::value<std::string>(), "TSV, one row per controller: trials, falls, walks, mean/min/max "
                                             "distance, selected (1 for --best's choice; none when all fell)")
     ("threads", po::value<int>()->default_value(0), "parallel walks (0 = one per core)");

@@ -7,7 +7,8 @@ namespace control {
 bool Disturbances::operator==(const Disturbances& o) const {
   return friction == o.friction && payload == o.payload && motor_scale == o.motor_scale &&
          floor_roughness == o.floor_roughness && push_impulse == o.push_impulse && push_time == o.push_time &&
-         sensor_noise_deg == o.sensor_noise_deg;
+         push_every == o.push_every && sensor_noise_deg == o.sensor_noise_deg && imu_noise_deg == o.imu_noise_deg &&
+         command_noise_deg == o.command_noise_deg;
 }
 
 double Disturbances::apply(std::uint64_t seed, robot::RobotModel& model, robot::RunOptions& run) const {
@@ -17,17 +18,20 @@ double Disturbances::apply(std::uint64_t seed, robot::RobotModel& model, robot::
   s.motor_scale = motor_scale;
   s.rough.max_height = floor_roughness;
   s.rough.seed = seed;
+  s.pushes.clear();
   if (!push_impulse) return -1;
-  double time = 0;
-  if (push_time) {
-    time = *push_time;
-  } else {
-    std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
-    const double u = (rng() >> 11) * 0x1.0p-53;
-    time = run.control_steps * run.control_step * (0.25 + 0.5 * u);
+  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
+  auto uniform = [&rng] { return (rng() >> 11) * 0x1.0p-53; };
+  const double duration = run.control_steps * run.control_step;
+  if (push_every > 0) {
+    for (double start = 0; start + push_every <= duration; start += push_every) {
+      const double time = start + push_every * (0.1 + 0.8 * uniform());
+      s.pushes.push_back({time, uniform() < 0.5 ? -*push_impulse : *push_impulse});
+    }
+    return s.pushes.empty() ? -1 : s.pushes.front().time;
   }
-  s.push.time = time;
-  s.push.impulse = *push_impulse;
+  const double time = push_time ? *push_time : duration * (0.25 + 0.5 * uniform());
+  s.pushes.push_back({time, *push_impulse});
   return time;
 }
 

@@ -21,7 +21,13 @@ struct Disturbances {
   // or, without a time, at one drawn from the trial's seed.
   std::optional<double> push_impulse;
   std::optional<double> push_time;
+  // With push_every > 0 (s), instead: a push of push_impulse in a direction
+  // drawn from the seed (+z or -z) at a time drawn in each push_every of the
+  // walk (in its middle 80%, so pushes are at least 0.2 push_every apart).
+  double push_every = 0;
   double sensor_noise_deg = 0;  // Gaussian SD on the angles a net sees (the teacher is open loop)
+  double imu_noise_deg = 0;     // Gaussian SD on the IMU a net sees: deg on roll and pitch, deg/s on rates
+  double command_noise_deg = 0; // Gaussian SD on every executed target (DART's noise)
 
   bool operator==(const Disturbances& other) const;
   bool operator!=(const Disturbances& other) const { return !(*this == other); }
@@ -29,8 +35,9 @@ struct Disturbances {
 
   // Puts them into a trial's model and run options; `seed` lays the rough
   // floor and draws the push time (in the middle half of the walk: the gait
-  // established, time left to fall). Returns the push time, < 0 for none.
-  // Sensor noise is the controller's to apply (NetGaitControllerOptions).
+  // established, time left to fall). Returns the (first) push time, < 0 for
+  // none. Sensor, IMU and command noise are the controller's to apply
+  // (NetGaitControllerOptions, RolloutOptions).
   double apply(std::uint64_t seed, robot::RobotModel& model, robot::RunOptions& run) const;
 };
 

@@ -23,7 +23,7 @@ std::string leg_limits(const std::array<robot::Range, robot::kJoints>& limits, i
 
 }  // namespace
 
-GaitIo::GaitIo(const robot::RobotModel& model, double margin) : margin_(margin) {
+GaitIo::GaitIo(const robot::RobotModel& model, double margin, bool imu) : margin_(margin), imu_(imu) {
   if (!(margin >= 0) || !std::isfinite(margin)) throw std::invalid_argument("scaling margin must not be negative");
   for (int leg = 0; leg < robot::kLegs; ++leg)
     for (int j = 0; j < robot::kJointsPerLeg; ++j) {
@@ -32,6 +32,14 @@ GaitIo::GaitIo(const robot::RobotModel& model, double margin) : margin_(margin) 
       limits_[robot::joint_index(leg, j)] = r;
       spans_[robot::joint_index(leg, j)] = {r.lo - extra, r.hi + extra};
     }
+}
+
+GaitIo GaitIo::for_inputs(const robot::RobotModel& model, double margin, int inputs, const std::string& name) {
+  if (inputs != kGaitInputs && inputs != kGaitImuInputs)
+    throw std::invalid_argument(name + ": a gait net needs " + std::to_string(kGaitInputs) + " inputs (or " +
+                                std::to_string(kGaitImuInputs) + " with the IMU), this one has " +
+                                std::to_string(inputs));
+  return GaitIo(model, margin, inputs == kGaitImuInputs);
 }
 
 double GaitIo::scale(int joint, double angle) const {
@@ -44,10 +52,17 @@ double GaitIo::unscale(int joint, double unit) const {
   return s.lo + (unit + 1) / 2 * (s.hi - s.lo);
 }
 
-GaitInputs GaitIo::encode(const robot::Angles& measured, const robot::Bumpers& bumpers) const {
-  GaitInputs u{};
+GaitInputs GaitIo::encode(const robot::Angles& measured, const robot::Bumpers& bumpers,
+                          const robot::Imu& imu) const {
+  GaitInputs u(inputs());
   for (int i = 0; i < robot::kJoints; ++i) u[i] = scale(i, measured[i]);
   for (int leg = 0; leg < robot::kLegs; ++leg) u[robot::kJoints + leg] = bumpers[leg] ? 1.0 : -1.0;
+  if (imu_) {
+    u[kGaitInputs] = imu.roll / kImuAngleUnit;
+    u[kGaitInputs + 1] = imu.pitch / kImuAngleUnit;
+    u[kGaitInputs + 2] = imu.roll_rate / kImuRateUnit;
+    u[kGaitInputs + 3] = imu.pitch_rate / kImuRateUnit;
+  }
   return u;
 }
 
@@ -66,8 +81,10 @@ robot::Angles GaitIo::decode(const GaitOutputs& outputs) const {
 std::string GaitIo::description() const {
   return "Inputs (16 units): the 12 measured joint angles, in the order\n"
          "FL, FR, RL, RR x (hip, knee, ankle), then the 4 bumpers FL, FR, RL, RR\n"
-         "(-1 swing, +1 contact of the paw in the last physics step). Outputs (12\n"
-         "units): the target angles, same joint order.\n"
+         "(-1 swing, +1 contact of the paw in the last physics step). A net with 20\n"
+         "inputs also reads the body's IMU: roll, pitch (1 unit = 0.25 rad) and their\n"
+         "rates (1 unit = 1 rad/s), roll positive left side up, pitch nose up.\n"
+         "Outputs (12 units): the target angles, same joint order.\n"
          "Scaling: each angle maps linearly from [lo - m R, hi + m R] to [-1, 1],\n"
          "where [lo, hi] are the joint's limits, R = hi - lo and m = --margin; a\n"
          "net's outputs are clamped to [lo, hi]. Limits (deg):\n"
@@ -84,6 +101,18 @@ robot::Angles AngleNoise::operator()(const robot::Angles& measured) {
   robot::Angles noisy = measured;
   if (sd_ > 0)
     for (double& a : noisy) a += sd_ * gaussian_();
+  return noisy;
+}
+
+ImuNoise::ImuNoise(double sd_deg, std::uint64_t seed, const std::string& what)
+    : sd_(robot::rad(sd_deg)), gaussian_(seed) {
+  if (!(sd_deg >= 0)) throw std::invalid_argument(what + " must not be negative");
+}
+
+robot::Imu ImuNoise::operator()(const robot::Imu& measured) {
+  robot::Imu noisy = measured;
+  if (sd_ > 0)
+    for (double* v : {&noisy.roll, &noisy.pitch, &noisy.roll_rate, &noisy.pitch_rate}) *v += sd_ * gaussian_();
   return noisy;
 }
 

@@ -8,10 +8,12 @@
 namespace control {
 
 void check_gait_net(const elman::ElmanNetwork& net, const std::string& name) {
-  if (net.inputs.size() != kGaitInputs || net.outputs.size() != kGaitOutputs)
-    throw std::invalid_argument(name + ": a gait net needs " + std::to_string(kGaitInputs) + " inputs and " +
-                                std::to_string(kGaitOutputs) + " outputs, this one has " +
-                                std::to_string(net.inputs.size()) + " and " + std::to_string(net.outputs.size()));
+  const int inputs = static_cast<int>(net.inputs.size());
+  if ((inputs != kGaitInputs && inputs != kGaitImuInputs) || net.outputs.size() != kGaitOutputs)
+    throw std::invalid_argument(name + ": a gait net needs " + std::to_string(kGaitInputs) + " inputs (or " +
+                                std::to_string(kGaitImuInputs) + " with the IMU) and " +
+                                std::to_string(kGaitOutputs) + " outputs, this one has " + std::to_string(inputs) +
+                                " and " + std::to_string(net.outputs.size()));
 }
 
 robot::Angles decode_outputs(const GaitIo& io, const std::vector<float>& outputs, double time) {
@@ -30,14 +32,18 @@ NetGaitController::NetGaitController(const elman::ElmanNetwork& net, const GaitI
     : net_(net),
       io_(io),
       noise_(options.sensor_noise_deg, options.noise_seed, "sensor noise"),
+      imu_noise_(options.imu_noise_deg, options.noise_seed ^ kImuNoiseStream, "IMU noise"),
       state_(elman::je_order_start(net, options.context_init)),
-      inputs_(kGaitInputs),
+      inputs_(io.inputs()),
       outputs_(kGaitOutputs) {
   check_gait_net(net, "net");
+  if (net.inputs.size() != inputs_.size())
+    throw std::invalid_argument("net: " + std::to_string(net.inputs.size()) + " inputs, but the gait rule gives " +
+                                std::to_string(inputs_.size()));
 }
 
 robot::Angles NetGaitController::targets(const robot::Observation& observation) {
-  const GaitInputs in = io_.encode(noise_(observation.angles), observation.bumpers);
+  const GaitInputs in = io_.encode(noise_(observation.angles), observation.bumpers, imu_noise_(observation.imu));
   std::copy(in.begin(), in.end(), inputs_.begin());
   elman::je_order_step(net_, state_, inputs_.data(), outputs_.data());
   return decode_outputs(io_, outputs_, observation.time);

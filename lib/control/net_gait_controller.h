@@ -18,8 +18,13 @@ struct NetGaitControllerOptions {
   // from this value (the paper's 0.2, the value every training epoch starts from).
   std::optional<float> context_init;
   double sensor_noise_deg = 0;  // Gaussian SD added to the measured angles the net sees
+  double imu_noise_deg = 0;     // Gaussian SD on the IMU it sees (deg, and deg/s on the rates)
   std::uint64_t noise_seed = 1;
 };
+
+// The IMU noise's seed is the angle noise's with these bits flipped, so the
+// two draw independent numbers.
+constexpr std::uint64_t kImuNoiseStream = 0x5bd1e9955bd1e995ULL;
 
 class NetGaitController : public robot::GaitController {
  public:
@@ -32,6 +37,7 @@ class NetGaitController : public robot::GaitController {
   const elman::ElmanNetwork& net_;
   GaitIo io_;
   AngleNoise noise_;
+  ImuNoise imu_noise_;
   elman::JeOrderState state_;
   std::vector<float> inputs_, outputs_;
 };

@@ -20,9 +20,10 @@ NetPlugin::NetPlugin(const std::string& path) {
   if (!entry_) problem = "no symbol " + symbol + " (elman-export --name must be the file's name)";
   else if (entry_->abi_version != 1)
     problem = symbol + ": ABI version " + std::to_string(entry_->abi_version) + ", this ode-runner reads 1";
-  else if (entry_->inputs != kGaitInputs || entry_->outputs != kGaitOutputs)
-    problem = "a gait net needs " + std::to_string(kGaitInputs) + " inputs and " + std::to_string(kGaitOutputs) +
-              " outputs, this one has " + std::to_string(entry_->inputs) + " and " + std::to_string(entry_->outputs);
+  else if ((entry_->inputs != kGaitInputs && entry_->inputs != kGaitImuInputs) || entry_->outputs != kGaitOutputs)
+    problem = "a gait net needs " + std::to_string(kGaitInputs) + " inputs (or " + std::to_string(kGaitImuInputs) +
+              " with the IMU) and " + std::to_string(kGaitOutputs) + " outputs, this one has " +
+              std::to_string(entry_->inputs) + " and " + std::to_string(entry_->outputs);
   if (!problem.empty()) {
     dlclose(handle_);
     throw std::runtime_error(path + ": " + problem);
@@ -36,15 +37,19 @@ PluginGaitController::PluginGaitController(const NetPlugin& plugin, const GaitIo
     : entry_(plugin.entry()),
       io_(io),
       noise_(options.sensor_noise_deg, options.noise_seed, "sensor noise"),
+      imu_noise_(options.imu_noise_deg, options.noise_seed ^ kImuNoiseStream, "IMU noise"),
       state_((entry_.state_size + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t)),
-      inputs_(kGaitInputs),
+      inputs_(io.inputs()),
       outputs_(kGaitOutputs) {
+  if (entry_.inputs != io.inputs())
+    throw std::invalid_argument("plugin: " + std::to_string(entry_.inputs) + " inputs, but the gait rule gives " +
+                                std::to_string(io.inputs()));
   entry_.reset(state_.data());
 }
 
 robot::Angles PluginGaitController::targets(const robot::Observation& observation) {
   // The same encoding and float conversion as NetGaitController.
-  const GaitInputs in = io_.encode(noise_(observation.angles), observation.bumpers);
+  const GaitInputs in = io_.encode(noise_(observation.angles), observation.bumpers, imu_noise_(observation.imu));
   std::copy(in.begin(), in.end(), inputs_.begin());
   entry_.step(state_.data(), inputs_.data(), outputs_.data());
   return decode_outputs(io_, outputs_, observation.time);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <stdexcept>
 #include <utility>
 
 namespace control {
@@ -26,7 +27,25 @@ std::vector<ControllerStats> summarise(const std::vector<TrialResult>& results) 
   return stats;
 }
 
-int select_best(const std::vector<ControllerStats>& stats) {
+SelectBy select_by_name(const std::string& name) {
+  if (name == "distance") return SelectBy::Distance;
+  if (name == "walks") return SelectBy::Walks;
+  throw std::invalid_argument("selection must be distance or walks (near \"" + name + "\")");
+}
+
+int select_best(const std::vector<ControllerStats>& stats, SelectBy by) {
+  if (by == SelectBy::Walks) {
+    int best = -1;
+    for (std::size_t i = 0; i < stats.size(); ++i) {
+      const ControllerStats& s = stats[i];
+      if (s.net < 0 || s.walks == 0) continue;
+      const ControllerStats* b = best < 0 ? nullptr : &stats[best];
+      if (!b || s.walks > b->walks || (s.walks == b->walks && s.falls < b->falls) ||
+          (s.walks == b->walks && s.falls == b->falls && s.mean_distance() > b->mean_distance()))
+        best = static_cast<int>(i);
+    }
+    return best;
+  }
   int best = -1;
   double best_distance = -1e300;
   for (std::size_t i = 0; i < stats.size(); ++i)
@@ -37,8 +56,8 @@ int select_best(const std::vector<ControllerStats>& stats) {
   return best;
 }
 
-std::string selection_tsv(const std::vector<ControllerStats>& stats) {
-  const int best = select_best(stats);
+std::string selection_tsv(const std::vector<ControllerStats>& stats, SelectBy by) {
+  const int best = select_best(stats, by);
   std::string tsv = "controller\ttrials\tfalls\twalks\tmean_distance_m\tmin_distance_m\tmax_distance_m\tselected\n";
   for (std::size_t i = 0; i < stats.size(); ++i) {
     const ControllerStats& s = stats[i];

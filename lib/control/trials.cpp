@@ -10,11 +10,39 @@
 
 #include "lib/control/net_gait_controller.h"
 #include "lib/control/plugin_gait_controller.h"
+#include "lib/control/rollout.h"
+#include "lib/control/teacher_patterns.h"
 #include "lib/control/trajectory.h"
 #include "lib/robot/teacher.h"
 
 namespace control {
 namespace {
+
+// The rollout's draws (beta, command noise) are seeded apart from the
+// trial's other draws.
+constexpr std::uint64_t kRolloutStream = 0xd1b54a32d192ed03ULL;
+
+
+// The learner of a net trial, over the gait rule its input count names.
+std::unique_ptr<robot::GaitController> net_controller(const WalkSetup& setup, const robot::RobotModel& model,
+                                                      const GaitNet& gait_net, const TrialSpec& spec,
+                                                      const TrialOptions& options) {
+  NetGaitControllerOptions net_options;
+  net_options.context_init = options.context_init;
+  net_options.sensor_noise_deg = setup.disturbances.sensor_noise_deg;
+  net_options.imu_noise_deg = setup.disturbances.imu_noise_deg;
+  net_options.noise_seed = spec.seed;
+  if (gait_net.plugin) {
+    const GaitIo io = GaitIo::for_inputs(model, setup.margin, gait_net.plugin->entry().inputs, gait_net.name);
+    return std::make_unique<PluginGaitController>(*gait_net.plugin, io, net_options);
+  }
+  const GaitIo io = GaitIo::for_inputs(model, setup.margin, static_cast<int>(gait_net.net.inputs.size()), gait_net.name);
+  return std::make_unique<NetGaitController>(gait_net.net, io, net_options);
+}
+
+int net_inputs(const GaitNet& gait_net) {
+  return gait_net.plugin ? gait_net.plugin->entry().inputs : static_cast<int>(gait_net.net.inputs.size());
+}
 
 TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, const TrialSpec& spec,
                     const TrialOptions& options, const std::vector<robot::Angles>& cycle) {
@@ -25,27 +53,50 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
   result.push_time = setup.disturbances.apply(spec.seed, model, run);
   robot::Teacher teacher(model, setup.teacher);
   run.start_pose = teacher.start_pose();
-  TrajectoryRecorder recorder(options.record);
-  if (spec.kind == ControllerKind::Teacher) {
-    result.controller = "ellipse";
-    result.summary = robot::run_walk(model, run, teacher, &recorder);
-  } else {
+  std::optional<robot::ReflexTeacher> reflex;
+  if (spec.kind == ControllerKind::Reflex || (options.label_patterns && options.labeller == ControllerKind::Reflex))
+    reflex.emplace(model, setup.teacher, setup.reflex);
+
+  std::unique_ptr<robot::GaitController> learner;
+  robot::GaitController* expert = nullptr;  // the controller of a teacher trial, the labeller of a net's
+  int inputs = options.label_imu ? kGaitImuInputs : kGaitInputs;
+  if (spec.kind == ControllerKind::Net) {
     const GaitNet& gait_net = nets.at(spec.net);
     result.controller = gait_net.name;
-    NetGaitControllerOptions net_options;
-    net_options.context_init = options.context_init;
-    net_options.sensor_noise_deg = setup.disturbances.sensor_noise_deg;
-    net_options.noise_seed = spec.seed;
-    if (gait_net.plugin) {
-      PluginGaitController controller(*gait_net.plugin, GaitIo(model, setup.margin), net_options);
-      result.summary = robot::run_walk(model, run, controller, &recorder);
-    } else {
-      NetGaitController controller(gait_net.net, GaitIo(model, setup.margin), net_options);
-      result.summary = robot::run_walk(model, run, controller, &recorder);
-    }
+    learner = net_controller(setup, model, gait_net, spec, options);
+    inputs = net_inputs(gait_net);
+    if (options.label_patterns)
+      expert = options.labeller == ControllerKind::Reflex ? static_cast<robot::GaitController*>(&*reflex) : &teacher;
+  } else {
+    result.controller = teacher_name(spec.kind);
+    expert = spec.kind == ControllerKind::Reflex ? static_cast<robot::GaitController*>(&*reflex) : &teacher;
   }
+
+  RolloutOptions rollout_options;
+  rollout_options.command_noise_deg = setup.disturbances.command_noise_deg;
+  rollout_options.seed = spec.seed ^ kRolloutStream;
+  // A net walks alone unless a labeller answers beside it; command noise on
+  // a lone net is a rollout with the net as its only controller.
+  std::optional<ExpertRollout> rollout;
+  if (expert && learner) {
+    rollout_options.beta = options.beta;
+    rollout.emplace(*expert, learner.get(), rollout_options);
+  } else if (expert || rollout_options.command_noise_deg > 0) {
+    rollout.emplace(expert ? *expert : *learner, nullptr, rollout_options);
+  }
+  robot::GaitController& walking = rollout ? static_cast<robot::GaitController&>(*rollout) : *learner;
+
+  TrajectoryRecorder recorder(options.record);
+  std::optional<TeacherPatterns> patterns;
+  if (options.label_patterns)
+    patterns.emplace(GaitIo(model, setup.margin, inputs == kGaitImuInputs), 0.0, spec.seed, &*rollout,
+                     run.fall_angle);
+  robot::ObserverList observers(patterns ? std::vector<robot::WalkObserver*>{&recorder, &*patterns}
+                                  : std::vector<robot::WalkObserver*>{&recorder});
+  result.summary = robot::run_walk(model, run, walking, &observers);
   result.phase_rms = phase_aligned_rms(cycle, recorder.targets());
   if (options.record) result.trajectory = recorder.text();
+  if (patterns) result.patterns = patterns->pattern_set(0, patterns->size()).patterns;
   return result;
 }
 
@@ -88,7 +139,8 @@ std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<Ga
   for (std::thread& t : pool) t.join();
   for (std::size_t i = 0; i < specs.size(); ++i) {
     if (!errors[i]) continue;
-    const std::string who = specs[i].kind == ControllerKind::Teacher ? "ellipse" : nets.at(specs[i].net).name;
+    const std::string who =
+        specs[i].kind == ControllerKind::Net ? nets.at(specs[i].net).name : teacher_name(specs[i].kind);
     try {
       std::rethrow_exception(errors[i]);
     } catch (const std::exception& e) {
@@ -97,6 +149,23 @@ std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<Ga
     }
   }
   return results;
+}
+
+const char* teacher_name(ControllerKind kind) {
+  switch (kind) {
+    case ControllerKind::Teacher: return "ellipse";
+    case ControllerKind::Reflex: return "reflex";
+    case ControllerKind::Net: break;
+  }
+  return "net";
+}
+
+snns::PatternSet label_pattern_set(const std::vector<TrialResult>& results, int inputs) {
+  snns::PatternSet set;
+  set.input_units = inputs;
+  set.output_units = kGaitOutputs;
+  for (const TrialResult& r : results) set.patterns.insert(set.patterns.end(), r.patterns.begin(), r.patterns.end());
+  return set;
 }
 
 WalkSetup undisturbed(const WalkSetup& setup) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "formats/pattern_file.h"
 #include "lib/control/phase_alignment.h"
 #include "lib/control/walk_setup.h"
 #include "lib/elman/network.h"
@@ -17,8 +18,10 @@
 
 namespace control {
 
-// The teacher is called "ellipse" in options and tables (--controller ellipse).
-enum class ControllerKind { Net, Teacher };
+// The teachers are called "ellipse" (the paper's open-loop teacher) and
+// "reflex" (robot::ReflexTeacher, closed loop) in options and tables.
+enum class ControllerKind { Net, Teacher, Reflex };
+const char* teacher_name(ControllerKind kind);  // "ellipse", "reflex"; "net" for Net
 
 class NetPlugin;
 
@@ -44,6 +47,14 @@ struct TrialOptions {
   // Called after each trial with the number finished so far, one call at a
   // time (never concurrently): a progress display, for instance.
   std::function<void(std::size_t done)> on_trial_done;
+  // Imitation learning's data (TrialResult::patterns): every visited state
+  // with the label `labeller` (Teacher or Reflex) gives it, in a walk where
+  // a net's own targets are executed except, with probability `beta` per
+  // step, the labeller's (DAgger); a teacher's walk executes its own.
+  bool label_patterns = false;
+  ControllerKind labeller = ControllerKind::Teacher;
+  double beta = 0;
+  bool label_imu = false;  // teachers' patterns with the IMU inputs (a net's follow its input count)
 };
 
 struct TrialResult {
@@ -53,6 +64,7 @@ struct TrialResult {
   PhaseRms phase_rms;    // net against the teacher's cycle, by gait phase
   double push_time = -1; // gait time of the push, < 0 = none
   std::string trajectory;  // with TrialOptions::record
+  std::vector<snns::Pattern> patterns;  // with TrialOptions::label_patterns, up to a fall
   double reference_distance = 0;  // the teacher's undisturbed distance (set_reference)
   // Did not fall and covered at least kWalkFraction of the reference distance.
   bool walks() const;
@@ -61,6 +73,10 @@ struct TrialResult {
 // What counts as walking: no fall and at least this share of the distance the
 // teacher covers undisturbed under the same robot and gait options.
 constexpr double kWalkFraction = 0.9;
+
+// The label patterns of all results in order, as one pattern set of
+// `inputs` input units (16, or 20 with the IMU) and 12 outputs.
+snns::PatternSet label_pattern_set(const std::vector<TrialResult>& results, int inputs);
 
 // The setup without disturbances: where the reference distance is measured.
 WalkSetup undisturbed(const WalkSetup& setup);

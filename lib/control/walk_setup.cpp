@@ -45,6 +45,12 @@ const NumberOption kNumbers[] = {
   {"payload", "extra body mass (kg)", 1, [](WalkSetup& s) -> double& { return s.disturbances.payload; }},
   {"motor-scale", "factor on every motor's tau_max (weaker motors < 1)", 1, [](WalkSetup& s) -> double& { return s.disturbances.motor_scale; }},
   {"floor-roughness", "rough floor: random boxes up to H (m) on the path; 0 = flat", 1, [](WalkSetup& s) -> double& { return s.disturbances.floor_roughness; }},
+  {"push-every", "with --push: instead of one push, one in each S seconds, direction drawn (0 = one push)", 1, [](WalkSetup& s) -> double& { return s.disturbances.push_every; }},
+  {"command-noise", "Gaussian SD (deg) added to every executed target angle (DART); the labels stay clean", 1, [](WalkSetup& s) -> double& { return s.disturbances.command_noise_deg; }},
+  {"reflex-roll-gain", "reflex teacher: stance paw height per body roll (m/rad)", 1, [](WalkSetup& s) -> double& { return s.reflex.roll_gain; }},
+  {"reflex-pitch-gain", "reflex teacher: stance paw height per body pitch (m/rad)", 1, [](WalkSetup& s) -> double& { return s.reflex.pitch_gain; }},
+  {"reflex-rate-time", "reflex teacher: weight of roll and pitch rates (s)", 1, [](WalkSetup& s) -> double& { return s.reflex.rate_time; }},
+  {"reflex-max-offset", "reflex teacher: largest stance paw offset (cm)", 100, [](WalkSetup& s) -> double& { return s.reflex.max_offset; }},
 };
 
 const CountOption kCounts[] = {
@@ -89,6 +95,7 @@ void add_walk_options(po::options_description& options) {
     ("phases", po::value<std::string>(), "phase offsets FL,FR,RL,RR (fractions of the period), overrides --gait")
     ("ik", po::value<std::string>()->default_value("powell"), "powell or analytic")
     ("ik-table", "solve the IK once per gait phase and reuse it (the teacher is periodic)")
+    ("no-touchdown", "reflex teacher without touchdown on contact (posture reflex only)")
     ("solver", po::value<std::string>()->default_value("step"), "step (dWorldStep) or quick (dWorldQuickStep)")
     ("push", po::value<std::string>(), "lateral push IMPULSE[@TIME] on the body (N s along +z, gait time s; "
                                        "without @TIME a time drawn from the seed)");
@@ -115,6 +122,9 @@ WalkSetup walk_setup(const po::variables_map& vm) {
   if (vm.count("phases")) g.phases = parse_phases(vm["phases"].as<std::string>());
   setup.teacher.ik.method = robot::ik_method(vm["ik"].as<std::string>());
   setup.teacher.tabulate = vm.count("ik-table") > 0;
+  setup.reflex.touchdown = vm.count("no-touchdown") == 0;
+  if (!(setup.disturbances.push_every >= 0)) throw cli::UsageError("--push-every must not be negative");
+  if (!(setup.disturbances.command_noise_deg >= 0)) throw cli::UsageError("--command-noise must not be negative");
   setup.run.simulation.solver = robot::solver_by_name(vm["solver"].as<std::string>());
   setup.seed = vm["seed"].as<std::uint64_t>();
   if (vm.count("push")) parse_push(vm["push"].as<std::string>(), setup.disturbances);
@@ -129,6 +139,7 @@ std::string walk_settings_tsv(const po::variables_map& vm) {
   for (const char* name : {"phases", "push"})
     if (vm.count(name)) row(name, vm[name].as<std::string>());
   row("ik-table", vm.count("ik-table") ? "1" : "0");
+  row("no-touchdown", vm.count("no-touchdown") ? "1" : "0");
   for (const NumberOption& o : kNumbers) {
     char text[32];
     std::snprintf(text, sizeof text, "%.9g", vm[o.name].as<double>());

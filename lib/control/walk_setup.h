@@ -7,6 +7,7 @@
 
 #include "lib/cli/tool.h"
 #include "lib/control/disturbances.h"
+#include "lib/robot/reflex_teacher.h"
 #include "lib/robot/run_walk.h"
 #include "lib/robot/teacher.h"
 
@@ -15,6 +16,7 @@ namespace control {
 struct WalkSetup {
   robot::RobotModel model;  // nominal: disturbances are applied to each trial's copy
   robot::TeacherOptions teacher;
+  robot::ReflexOptions reflex;  // of the closed-loop teacher ("reflex")
   robot::RunOptions run;  // start_pose is the teacher's; control_steps from --duration or --patterns
   double margin = 0.1;    // gait rule's scaling margin (gait_io.h)
   std::uint64_t seed = 1;

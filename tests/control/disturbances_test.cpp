@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <functional>
 #include <vector>
 
@@ -43,8 +45,36 @@ TEST(Disturbances, ApplyPutsEachWhereTheSimulationReadsIt) {
   EXPECT_EQ(run.simulation.motor_scale, 0.5);
   EXPECT_EQ(run.simulation.rough.max_height, 0.01);
   EXPECT_EQ(run.simulation.rough.seed, 9u);
-  EXPECT_EQ(run.simulation.push.time, 12.5);
-  EXPECT_EQ(run.simulation.push.impulse, 7);
+  ASSERT_EQ(run.simulation.pushes.size(), 1u);
+  EXPECT_EQ(run.simulation.pushes[0].time, 12.5);
+  EXPECT_EQ(run.simulation.pushes[0].impulse, 7);
+}
+
+TEST(Disturbances, RepeatedPushesComeOncePerIntervalBothWays) {
+  Disturbances d;
+  d.push_impulse = 3;
+  d.push_every = 10;
+  robot::RobotModel model;
+  robot::RunOptions run;
+  run.control_steps = 2400;  // 120 s
+  const double first = d.apply(4, model, run);
+  const std::vector<robot::LateralPush> pushes = run.simulation.pushes;
+  ASSERT_EQ(pushes.size(), 12u);
+  EXPECT_EQ(first, pushes[0].time);
+  int left = 0;
+  for (std::size_t i = 0; i < pushes.size(); ++i) {
+    EXPECT_GE(pushes[i].time, 10.0 * i + 1);
+    EXPECT_LE(pushes[i].time, 10.0 * i + 9);
+    EXPECT_EQ(std::abs(pushes[i].impulse), 3);
+    left += pushes[i].impulse > 0;
+  }
+  EXPECT_GT(left, 0);
+  EXPECT_LT(left, 12);
+  d.apply(4, model, run);
+  EXPECT_EQ(run.simulation.pushes.size(), 12u);  // replaced, not added to
+  EXPECT_EQ(run.simulation.pushes[5].time, pushes[5].time);
+  d.apply(5, model, run);
+  EXPECT_NE(run.simulation.pushes[5].time, pushes[5].time);
 }
 
 TEST(Disturbances, AnUntimedPushFallsInTheMiddleHalfOfTheWalkByTheSeed) {

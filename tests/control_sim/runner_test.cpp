@@ -77,7 +77,7 @@ TEST(OdeRunner, RefusesANetOfTheWrongShapeWithOneLine) {
   ASSERT_EQ(run(tool_path("elman-net") + " --inputs 2 --hidden 3 --outputs 1 -o " + dir + "/small.net").exit_code, 0);
   const auto r = run(tool_path("ode-runner") + " --net " + dir + "/small.net --duration 1 --summary " + dir + "/s.tsv");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("needs 16 inputs and 12 outputs"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("needs 16 inputs (or 20 with the IMU) and 12 outputs"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(run("test -e " + dir + "/s.tsv").exit_code, 0);
   const auto bad = run(tool_path("ode-runner") + " --net " + dir + "/missing.net");
