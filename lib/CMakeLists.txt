@@ -32,3 +32,8 @@ file(WRITE ${PROJECT_BINARY_DIR}/generated/export_entry_text.h.in
 configure_file(${PROJECT_BINARY_DIR}/generated/export_entry_text.h.in ${PROJECT_BINARY_DIR}/generated/export_entry_text.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/export/export_entry.h)
 target_link_libraries(export PUBLIC elman snns_formats onnx)
+
+# Survival statistics (Wilson intervals, Fisher exact tests) and the
+# survival table of a walk sweep.
+add_project_library(stats)
+target_link_libraries(stats PUBLIC snns_formats Boost::boost)
