@@ -1,5 +1,6 @@
 # One thin main per tool: tools/NAME.cpp becomes the executable NAME. Tools
-# named ode-* drive the robot simulation and link the robot library too.
+# named ode-* drive the robot simulation and link the robot library too;
+# survival-table links the statistics.
 include(GNUInstallDirs)
 
 # The NAME line of each tool's man page; the rest comes from its --help.
@@ -10,6 +11,7 @@ set(MAN_NAME_elman-test "apply a net to patterns: SNNS's errors and result file"
 set(MAN_NAME_elman-export "export a trained Elman or Jordan net as C source or as an ONNX model")
 set(MAN_NAME_ode-teacher "walk the ODE quadruped with the half-ellipse gait and write training patterns")
 set(MAN_NAME_ode-runner "walk the ODE quadruped with a trained net, closed loop, and measure the walk")
+set(MAN_NAME_survival-table "survival of a walk sweep per method and disturbance: Wilson intervals, Fisher exact tests")
 
 find_program(HELP2MAN help2man)
 if(NOT HELP2MAN)
@@ -23,6 +25,9 @@ foreach(src ${TOOL_SOURCES})
   target_link_libraries(${tool} PRIVATE cli elman snns_formats)
   if(tool STREQUAL "elman-export")
     target_link_libraries(${tool} PRIVATE export)
+  endif()
+  if(tool STREQUAL "survival-table")
+    target_link_libraries(${tool} PRIVATE stats)
   endif()
   if(tool MATCHES "^ode-")
     target_link_libraries(${tool} PRIVATE control robot)
