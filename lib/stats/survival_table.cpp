@@ -79,7 +79,12 @@ class Report {
         throw std::invalid_argument(option + ": \"" + method + "\" is not one of the methods shown");
     };
     require_shown(options.baseline, "--baseline");
-    for (const std::string& m : options.also_against) require_shown(m, "--also-against");
+    for (size_t i = 0; i < options.also_against.size(); ++i) {
+      const std::string& m = options.also_against[i];
+      require_shown(m, "--also-against");
+      if (m == options.baseline || contains({options.also_against.begin(), options.also_against.begin() + i}, m))
+        throw std::invalid_argument("--also-against: \"" + m + "\" has its table already");
+    }
     for (const auto& [method, label] : options.labels)
       if (!contains(walks.methods, method)) throw std::invalid_argument("--label: no walks of method \"" + method + "\"");
     for (const std::string& d : options.goal)

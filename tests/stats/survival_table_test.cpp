@@ -275,6 +275,8 @@ TEST_F(SurvivalTable, OptionsNamingNoMethodOrDisturbanceWriteNothing) {
       {"--methods teacher,nobody", "survival-table: --methods: no walks of method \"nobody\"\n"},
       {"--baseline nobody", "survival-table: --baseline: \"nobody\" is not one of the methods shown\n"},
       {"--also-against nobody", "survival-table: --also-against: \"nobody\" is not one of the methods shown\n"},
+      {"--also-against teacher", "survival-table: --also-against: \"teacher\" has its table already\n"},
+      {"--also-against bad --also-against bad", "survival-table: --also-against: \"bad\" has its table already\n"},
       {"--goal 'push 9 N s'", "survival-table: --goal: no walks in disturbance \"push 9 N s\"\n"},
       {"--label nobody=Nobody", "survival-table: --label: no walks of method \"nobody\"\n"},
   };
