@@ -620,4 +620,22 @@ std::string write_pattern_file(const PatternSet& set, const std::string& generat
   return out;
 }
 
+PatternSet concatenate(const std::vector<PatternSet>& sets, const std::vector<std::string>& names) {
+  if (sets.empty() || names.size() != sets.size()) throw std::invalid_argument("concatenate: one name per set");
+  PatternSet all;
+  all.input_units = sets.front().input_units;
+  all.output_units = sets.front().output_units;
+  for (std::size_t i = 0; i < sets.size(); ++i) {
+    const PatternSet& s = sets[i];
+    if (!s.max_input_dims.empty() || !s.max_output_dims.empty() || !s.class_names().empty())
+      throw std::invalid_argument(names[i] + ": only fixed-size patterns without classes can be concatenated");
+    if (s.input_units != all.input_units || s.output_units != all.output_units)
+      throw std::invalid_argument(names[i] + ": " + std::to_string(s.input_units) + " inputs and " +
+                                  std::to_string(s.output_units) + " outputs, but " + names.front() + " has " +
+                                  std::to_string(all.input_units) + " and " + std::to_string(all.output_units));
+    all.patterns.insert(all.patterns.end(), s.patterns.begin(), s.patterns.end());
+  }
+  return all;
+}
+
 }  // namespace snns

@@ -51,4 +51,10 @@ PatternSet read_pattern_file(std::string_view text, const std::string& file_name
 // matching the classes).
 std::string write_pattern_file(const PatternSet& set, const std::string& generated_at);
 
+// The patterns of all `sets` in order, as one set (imitation learning's data
+// aggregation). Throws std::invalid_argument naming the set (`names`, one per
+// set) whose unit counts differ from the first's, or that has variable
+// dimensions or classes, which an aggregate could not keep apart.
+PatternSet concatenate(const std::vector<PatternSet>& sets, const std::vector<std::string>& names);
+
 }  // namespace snns

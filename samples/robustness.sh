@@ -7,9 +7,13 @@
 #   samples/robustness.sh TOOLS_DIR OUT_DIR --nets "A.net B.net ..." \
 #       [--noise-nets "C.net ..."] [--trials N] [--duration S] [--quick] \
 #       [--only "LABEL,LABEL..."] [--jobs N] [--jobs-only | --merge-only]
+#   samples/robustness.sh TOOLS_DIR OUT_DIR --column NAME=WHAT [--column ...] ...
 #
 # Each column gets at least N trials: the ellipse N seeds, each net
-# ceil(N / number of nets) seeds. Writes OUT_DIR/robustness.md (the table)
+# ceil(N / number of nets) seeds. The default columns are ellipse (the
+# teacher), paper (--nets) and noise (--noise-nets); --column NAME=WHAT
+# (repeatable, in order) gives the columns instead: WHAT is a teacher
+# (ellipse or reflex) or the nets' files, separated by spaces. Writes OUT_DIR/robustness.md (the table)
 # and OUT_DIR/robustness.tsv (one row per walk: ode-runner's summary columns
 # but wall_seconds, then condition and column). --quick runs a shorter list
 # of conditions, --only the conditions of those labels ("none,push 5 N s").
@@ -28,10 +32,12 @@ tools=$1 out=$2
 shift 2
 here=$(cd "$(dirname "$0")" && pwd)
 nets="" noise_nets="" trials=20 duration=120 quick=0 only="" jobs="" mode=all
+columns=()
 while [ $# -gt 0 ]; do
   case $1 in
     --nets) nets=$2; shift 2 ;;
     --noise-nets) noise_nets=$2; shift 2 ;;
+    --column) columns+=("$2"); shift 2 ;;
     --trials) trials=$2; shift 2 ;;
     --duration) duration=$2; shift 2 ;;
     --quick) quick=1; shift ;;
@@ -42,7 +48,11 @@ while [ $# -gt 0 ]; do
     *) echo "robustness.sh: unknown option $1" >&2; exit 1 ;;
   esac
 done
-[ "$mode" = merge ] || [ -n "$nets" ] || { echo "robustness.sh: --nets is required" >&2; exit 1; }
+if [ ${#columns[@]} -eq 0 ]; then
+  [ "$mode" = merge ] || [ -n "$nets" ] || { echo "robustness.sh: --nets is required" >&2; exit 1; }
+  columns=("ellipse=ellipse" "paper=$nets")
+  [ -z "$noise_nets" ] || columns+=("noise=$noise_nets")
+fi
 mkdir -p "$out/robustness"
 out=$(cd "$out" && pwd)
 sweep=$out/robustness
@@ -95,7 +105,7 @@ absolute() {
 # labels each part for the merge. Each job starts in this folder, so that the
 # nets keep the names they were given here (the table's controller column).
 write_jobs() {
-  local start runner entry label flags column args part job=0
+  local start runner entry label flags spec column what args part job=0
   start="cd$(absolute "$PWD") &&"
   runner=$(absolute "$tools/ode-runner")
   rm -rf "$sweep/parts"
@@ -104,14 +114,12 @@ write_jobs() {
   printf 'part\tcondition\tcolumn\n' > "$sweep/parts.tsv.tmp"
   for entry in "${conditions[@]}"; do
     label=${entry%%|*} flags=${entry#*|}
-    for column in ellipse paper noise; do
-      case $column in
-        ellipse) args="--controller ellipse --trials $trials" ;;
+    for spec in "${columns[@]}"; do
+      column=${spec%%=*} what=${spec#*=}
+      case $what in
+        ellipse|reflex) args="--controller $what --trials $trials" ;;
         # shellcheck disable=SC2086
-        paper) args="$(quoted $nets) --trials $(per_net $nets) --context-init 0.2" ;;
-        noise) [ -n "$noise_nets" ] || continue
-               # shellcheck disable=SC2086
-               args="$(quoted $noise_nets) --trials $(per_net $noise_nets) --context-init 0.2" ;;
+        *) args="$(quoted $what) --trials $(per_net $what) --context-init 0.2" ;;
       esac
       job=$((job + 1))
       part=parts/$(printf %04d "$job")
@@ -187,11 +195,14 @@ duration=$(awk -F'\t' 'NR == 2 { print $2 }' "$sweep/settings.tsv")
 "$here/sweep-merge.sh" "$sweep" "$tsv"
 
 awk -F'\t' -v trials="$trials" -v duration="$duration" '
+BEGIN { title["ellipse"] = "half-ellipse teacher"; title["paper"] = "paper nets"
+        title["noise"] = "nets trained with input noise"; title["reflex"] = "reflex teacher" }
 NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
 {
   c = $col["condition"]; k = $col["column"]
-  if (k == "noise") with_noise = 1
+  if (k == "ellipse") with_ellipse = 1
   if (!(c in seen)) { seen[c] = 1; order[++n] = c }
+  if (!(k in known)) { known[k] = 1; kinds[++m] = k }
   runs[c, k]++
   if ($col["fell"] == 0) alive[c, k]++
   if ($col["walks"] == 1) walking[c, k]++
@@ -204,17 +215,16 @@ function cell(c, k) {
 END {
   printf "Survival (no fall) and, in brackets, walking (no fall and at least 90%% of the undisturbed teacher\x27s\n"
   printf "distance), then the mean distance; %g s walks, at least %d trials per column.\n\n", duration, trials
-  head = "| disturbance | half-ellipse teacher | paper nets |"; rule = "| --- | --- | --- |"
-  if (with_noise) { head = head " nets trained with input noise |"; rule = rule " --- |" }
+  head = "| disturbance |"; rule = "| --- |"
+  for (j = 1; j <= m; j++) { head = head " " ((kinds[j] in title) ? title[kinds[j]] : kinds[j]) " |"; rule = rule " --- |" }
   print head; print rule
   for (i = 1; i <= n; i++) {
     c = order[i]
-    line = "| " c " | " cell(c, "ellipse") " | " cell(c, "paper") " |"
-    if (with_noise) line = line " " cell(c, "noise") " |"
+    line = "| " c " |"
+    for (j = 1; j <= m; j++) line = line " " cell(c, kinds[j]) " |"
     print line
   }
-  print ""
-  print "The teacher is open loop: sensor noise does not reach it."
+  if (with_ellipse) { print ""; print "The teacher is open loop: sensor noise does not reach it." }
 }' "$tsv" > "$out/robustness.md.tmp"
 mv "$out/robustness.md.tmp" "$out/robustness.md"
 echo "robustness table: $out/robustness.md" >&2

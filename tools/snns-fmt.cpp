@@ -37,6 +37,7 @@ Kind kind_of(const std::string& text) {
 struct Options {
   bool check = false;       // validate only, print nothing
   bool keep_order = false;  // write .net lists in file order (not SNNS's behaviour)
+  bool concat = false;      // the patterns of all files as one file
   std::string output;       // empty: stdout
 };
 
@@ -90,7 +91,9 @@ int main(int argc, char** argv) {
       ("check", cli::po::bool_switch(&options.check), "only validate: print nothing, exit 1 at the first bad file")
       ("keep-order", cli::po::bool_switch(&options.keep_order),
        "write .net lists in file order instead of reversing them (not what SNNS does)")
-      ("output,o", cli::po::value(&options.output), "write to FILE instead of stdout; one input only")
+      ("concat", cli::po::bool_switch(&options.concat),
+       "pattern files only: write the patterns of all FILEs, in order, as one pattern file (same unit counts)")
+      ("output,o", cli::po::value(&options.output), "write to FILE instead of stdout; one input only, or --concat")
       ("file", cli::po::value(&files), "input files");
   cli::po::positional_options_description positional;
   positional.add("file", -1);
@@ -100,8 +103,24 @@ int main(int argc, char** argv) {
                            kDetails};
   return cli::run_tool(info, argc, argv, desc, positional, [&](const cli::po::variables_map&) {
     if (files.empty()) files.push_back("-");
+    if (options.concat) {
+      std::vector<snns::PatternSet> sets;
+      std::vector<std::string> names;
+      for (const std::string& path : files) {
+        const cli::InputText input = cli::read_input(path);
+        if (kind_of(input.text) != Kind::Pattern)
+          throw snns::FileError(input.name, 1, "--concat: not an SNNS pattern file");
+        sets.push_back(snns::read_pattern_file(input.text, input.name));
+        names.push_back(input.name);
+      }
+      const std::string text = snns::write_pattern_file(snns::concatenate(sets, names), snns::generated_at_now());
+      if (options.check) return;
+      if (options.output.empty()) std::cout << text << std::flush;
+      else cli::write_output(options.output, text);
+      return;
+    }
     if (!options.output.empty() && files.size() != 1)
-      throw cli::UsageError("-o needs exactly one input file");
+      throw cli::UsageError("-o needs exactly one input file (or --concat)");
     std::string all;
     for (const std::string& path : files) {
       std::string text = format_file(cli::read_input(path), options);
