@@ -69,6 +69,8 @@ endforeach()
 # pipeline: samples/paper.sh --reduced end to end, and its pictures.
 add_suite(pipeline pipeline WHOLE TOOLS ode-teacher elman-net elman-train elman-test ode-runner elman-export)
 add_suite(viewer sim WHOLE TOOLS ode-runner)
+# pipeline: samples/beyond.sh --reduced end to end (issue 13's experiment).
+add_suite(beyond pipeline WHOLE LIBS snns_formats TOOLS ode-teacher elman-net elman-train ode-runner snns-fmt survival-table)
 # unit: Wilson intervals, Fisher exact tests and survival-table.
 add_suite(stats unit LIBS stats TOOLS survival-table)
 # unit: samples/sweep-merge.sh on parts the tests write.

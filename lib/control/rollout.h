@@ -16,7 +16,7 @@ struct RolloutOptions {
   // rather than the learner's (DAgger's beta); 1 without a learner.
   double beta = 1;
   double command_noise_deg = 0;  // Gaussian SD added to every executed target
-  std::uint64_t seed = 1;        // of the beta draws and the noise
+  std::uint64_t seed = 1;        // the trial's: beta draws and noise come from streams of it
 };
 
 class ExpertRollout : public robot::GaitController {

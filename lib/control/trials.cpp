@@ -18,10 +18,6 @@
 namespace control {
 namespace {
 
-// The rollout's draws (beta, command noise) are seeded apart from the
-// trial's other draws.
-constexpr std::uint64_t kRolloutStream = 0xd1b54a32d192ed03ULL;
-
 
 // The learner of a net trial, over the gait rule its input count names.
 std::unique_ptr<robot::GaitController> net_controller(const WalkSetup& setup, const robot::RobotModel& model,
@@ -74,7 +70,7 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
 
   RolloutOptions rollout_options;
   rollout_options.command_noise_deg = setup.disturbances.command_noise_deg;
-  rollout_options.seed = spec.seed ^ kRolloutStream;
+  rollout_options.seed = spec.seed;
   // A net walks alone unless a labeller answers beside it; command noise on
   // a lone net is a rollout with the net as its only controller.
   std::optional<ExpertRollout> rollout;

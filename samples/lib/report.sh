@@ -54,4 +54,12 @@ traces): [the teacher](walk_teacher.html), [the net](walk_net.html).
 ## Robustness
 
 $(cat "$out/robustness.md")
+
+## Beyond the paper
+
+Whether a net can be more robust than its teacher (DART, DAgger, a closed-loop
+teacher, IMU inputs, selection by robustness; 40 walks per cell with Wilson
+intervals and Fisher tests) is \`samples/beyond.sh\`'s experiment: it writes
+\`beyond.md\` and \`beyond.tsv\` into its own folder (default \`out-beyond/\`); the
+README's section "Beyond the paper" has its measured table.
 MD

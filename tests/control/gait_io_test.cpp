@@ -97,4 +97,46 @@ TEST(AngleNoise, ASeedGivesTheSameNoiseAndZeroGivesNone) {
   }
 }
 
+TEST(GaitIo, TheImuLayoutAddsRollPitchAndRatesAfterTheBumpers) {
+  const RobotModel m;
+  const GaitIo plain(m, 0.1), imu(m, 0.1, true);
+  EXPECT_EQ(plain.inputs(), 16);
+  EXPECT_EQ(imu.inputs(), 20);
+  Angles a{};
+  const Bumpers b{true, false, true, false};
+  const Imu reading{0.1, -0.05, 0.5, -2.0};
+  const control::GaitInputs with = imu.encode(a, b, reading), without = plain.encode(a, b, reading);
+  ASSERT_EQ(with.size(), 20u);
+  ASSERT_EQ(without.size(), 16u);
+  for (int i = 0; i < 16; ++i) EXPECT_EQ(with[i], without[i]) << i;
+  EXPECT_DOUBLE_EQ(with[16], 0.1 / control::kImuAngleUnit);
+  EXPECT_DOUBLE_EQ(with[17], -0.05 / control::kImuAngleUnit);
+  EXPECT_DOUBLE_EQ(with[18], 0.5 / control::kImuRateUnit);
+  EXPECT_DOUBLE_EQ(with[19], -2.0 / control::kImuRateUnit);
+  EXPECT_TRUE(GaitIo::for_inputs(m, 0.1, 20, "n").imu());
+  EXPECT_FALSE(GaitIo::for_inputs(m, 0.1, 16, "n").imu());
+  try {
+    GaitIo::for_inputs(m, 0.1, 17, "x.net");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "x.net: a gait net needs 16 inputs (or 20 with the IMU), this one has 17");
+  }
+}
+
+TEST(ImuNoise, SeededOnEveryReadingAndNothingAtZero) {
+  control::ImuNoise quiet(0, 1, "IMU noise"), a(1, 5, "IMU noise"), b(1, 5, "IMU noise"), c(1, 6, "IMU noise");
+  const Imu r{0.1, 0.2, 0.3, 0.4};
+  const Imu q = quiet(r), x = a(r), y = b(r), z = c(r);
+  EXPECT_EQ(q.roll, 0.1);
+  EXPECT_EQ(q.pitch_rate, 0.4);
+  EXPECT_EQ(x.roll, y.roll);
+  EXPECT_EQ(x.pitch_rate, y.pitch_rate);
+  EXPECT_NE(x.roll, z.roll);
+  for (double d : {x.roll - 0.1, x.pitch - 0.2, x.roll_rate - 0.3, x.pitch_rate - 0.4}) {
+    EXPECT_NE(d, 0);
+    EXPECT_LT(std::abs(d), rad(6));  // 6 SD
+  }
+  EXPECT_THROW(control::ImuNoise(-1, 1, "IMU noise"), std::invalid_argument);
+}
+
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 namespace {
 
 control::TrialResult trial(const std::string& name, int net, double distance, bool fell) {
@@ -42,6 +44,35 @@ TEST(Selection, NoneWhenEveryNetFellAndNeverTheTeacher) {
       control::summarise({trial("ellipse", -1, 9.0, false), trial("a.net", 0, 2.0, true), trial("b.net", 1, 3.0, true)});
   EXPECT_EQ(control::select_best(stats), -1);
   EXPECT_EQ(control::selection_tsv(stats).find("\t1\n"), std::string::npos);
+}
+
+TEST(Selection, ByWalksTheMostWalkingTrialsThenFewestFallsThenDistance) {
+  using control::SelectBy;
+  // a: 1 walk; b: 2 walks, 1 fall; c: 2 walks, no fall, shorter; d: 2 walks, no fall, farther.
+  const auto stats = control::summarise({
+      trial("ellipse", -1, 9.0, false), trial("a.net", 0, 2.0, false), trial("a.net", 0, 1.0, false),
+      trial("a.net", 0, 1.0, false),    trial("b.net", 1, 2.0, false), trial("b.net", 1, 2.0, false),
+      trial("b.net", 1, 0.5, true),     trial("c.net", 2, 2.0, false), trial("c.net", 2, 2.0, false),
+      trial("c.net", 2, 1.0, false),    trial("d.net", 3, 2.5, false), trial("d.net", 3, 2.5, false),
+      trial("d.net", 3, 1.0, false),
+  });
+  EXPECT_EQ(control::select_best(stats, SelectBy::Walks), 4);  // d.net
+  EXPECT_EQ(control::select_best(stats, SelectBy::Distance), 4);
+  const auto three = control::summarise({trial("b.net", 1, 2.0, false), trial("b.net", 1, 2.0, false),
+                                         trial("b.net", 1, 0.5, true), trial("c.net", 2, 2.0, false),
+                                         trial("c.net", 2, 2.0, false), trial("c.net", 2, 1.0, false)});
+  EXPECT_EQ(control::select_best(three, SelectBy::Walks), 1) << "same walks, c fell less";
+  // Every net fell somewhere: distance selects none, walks still one.
+  const auto fallen = control::summarise({trial("a.net", 0, 2.0, true), trial("a.net", 0, 2.0, false),
+                                          trial("b.net", 1, 1.0, true), trial("b.net", 1, 3.0, true)});
+  EXPECT_EQ(control::select_best(fallen, SelectBy::Distance), -1);
+  EXPECT_EQ(control::select_best(fallen, SelectBy::Walks), 0);
+  EXPECT_NE(control::selection_tsv(fallen, SelectBy::Walks).find("a.net\t2\t1\t1\t2.0000\t2.0000\t2.0000\t1\n"),
+            std::string::npos);
+  const auto none = control::summarise({trial("a.net", 0, 0.5, true), trial("ellipse", -1, 9.0, false)});
+  EXPECT_EQ(control::select_best(none, SelectBy::Walks), -1) << "no net walked; the teacher is never chosen";
+  EXPECT_EQ(control::select_by_name("walks"), SelectBy::Walks);
+  EXPECT_THROW(control::select_by_name("fastest"), std::invalid_argument);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "formats/error.h"
@@ -378,6 +379,23 @@ TEST(PatternFile, RefusesToWriteAnEmptySet) {
 TEST(PatternFile, WritingIsIdempotent) {
   const std::string once = resave(file("0.1 0.3333335 1e-45 3.4e38\n", 1, 4));
   EXPECT_EQ(resave(once), once);
+}
+
+TEST(PatternFile, ConcatenationKeepsEverySetsPatternsInOrder) {
+  const snns::PatternSet a = read(file("1 2\n3 4\n", 2)), b = read(file("5 6\n", 1));
+  const snns::PatternSet ab = snns::concatenate({a, b}, {"a.pat", "b.pat"});
+  EXPECT_EQ(ab.input_units, 2);
+  ASSERT_EQ(ab.patterns.size(), 3u);
+  EXPECT_EQ(ab.patterns[0].input, a.patterns[0].input);
+  EXPECT_EQ(ab.patterns[1].input, a.patterns[1].input);
+  EXPECT_EQ(ab.patterns[2].input, b.patterns[0].input);
+  try {
+    snns::concatenate({a, read(file("1 2 3\n", 1, 3))}, {"a.pat", "c.pat"});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "c.pat: 3 inputs and 0 outputs, but a.pat has 2 and 0");
+  }
+  EXPECT_THROW(snns::concatenate({a}, {}), std::invalid_argument);
 }
 
 }  // namespace
