@@ -48,7 +48,7 @@ command -v parallel > /dev/null || { echo "beyond.sh: GNU parallel is missing (D
 # The paper's training protocol (as samples/paper.sh), and this experiment's.
 patterns=6000 split=3000 cycles=1000 test_interval=10 save_every=100 seeds="1 2 3 4 5"
 first_checkpoint=300   # disturbed selection looks at checkpoints from here on
-dart_walk=150 dart_trials=2      # s and walks per DART condition and teacher
+dart_walk=50 dart_trials=6       # s and walks per DART condition and teacher
 dagger_rounds=3 dagger_walk=150  # rounds; s per DAgger condition and round
 select_walk=30 select_trials=2   # s and walks per selection condition
 trials=40 walk=60                # the table: walks per cell, s each
@@ -58,7 +58,9 @@ if [ "$reduced" = 1 ]; then
 fi
 learn_params="0.001 0.01 5 0"         # JE_Rprop: delta0, delta_max, weight decay 10^-5, teacher forcing
 init_params="0.0001 -0.0001 0 1 0.2"  # JE_Weights: forward weights in [-1e-4, 1e-4], context 0.2
-command_noise=3                       # deg, DART's noise on the executed targets
+# deg, DART's noise on the executed targets: the most the open-loop teacher
+# walks 150 s with (at 3 deg it fell after 3.5 s).
+command_noise=2
 dart_push="--push 5 --push-every 8"   # a 5 N s push in every 8 s, direction drawn
 dart_floor="--floor-roughness 0.005"
 select_conditions=("--push 7" "--floor-roughness 0.005")

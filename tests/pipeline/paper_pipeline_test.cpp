@@ -24,12 +24,7 @@ class PaperPipeline : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     out_dir = test_support::temp_dir() + "/out";
-    const std::string tools = TOOLS_DIR;
-    const std::string build = tools.substr(0, tools.rfind('/'));
-    // GNU parallel (robustness.sh runs the walks through it) keeps its state in the temporary folder.
-    const auto r = test_support::run("PARALLEL_HOME=" + out_dir + ".parallel SOURCE_DATE_EPOCH=0 " +
-                                     std::string(SOURCE_DIR) + "/samples/paper.sh " + build + " " + out_dir +
-                                     " --reduced");
+    const auto r = test_support::run_reduced_sample("paper.sh", out_dir);
     exit_code = r.exit_code;
     output = r.out + r.err;
   }

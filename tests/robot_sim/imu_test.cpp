@@ -12,10 +12,14 @@ namespace {
 
 using namespace robot;
 
+// The IMU after every physics step and at every control step.
 class ImuLog : public WalkObserver {
  public:
   void physics_step(const Simulation& sim, const Angles&) override { imus.push_back(body_imu(sim)); }
-  std::vector<Imu> imus;
+  void control_step(const Observation&, const Angles&, const Simulation& sim) override {
+    at_control.push_back(body_imu(sim));
+  }
+  std::vector<Imu> imus, at_control;
 };
 
 TEST(Imu, RatesIntegrateToTheAnglesAndObservationsCarryTheReading) {
@@ -55,14 +59,6 @@ class Seen : public GaitController {
   Teacher& teacher_;
 };
 
-class ControlLog : public WalkObserver {
- public:
-  void control_step(const Observation&, const Angles&, const Simulation& sim) override {
-    imus.push_back(body_imu(sim));
-  }
-  std::vector<Imu> imus;
-};
-
 TEST(Imu, TheControllerSeesTheReadingOfItsControlStep) {
   const RobotModel m;
   Teacher teacher(m, TeacherOptions{});
@@ -71,12 +67,12 @@ TEST(Imu, TheControllerSeesTheReadingOfItsControlStep) {
   o.start_pose = teacher.start_pose();
   o.simulation.pushes = {{0.2, 4.0}};
   Seen seen(teacher);
-  ControlLog log;
+  ImuLog log;
   run_walk(m, o, seen, &log);
   ASSERT_EQ(seen.imus.size(), 20u);
   for (std::size_t i = 0; i < seen.imus.size(); ++i) {
-    EXPECT_EQ(seen.imus[i].roll, log.imus[i].roll);
-    EXPECT_EQ(seen.imus[i].pitch_rate, log.imus[i].pitch_rate);
+    EXPECT_EQ(seen.imus[i].roll, log.at_control[i].roll);
+    EXPECT_EQ(seen.imus[i].pitch_rate, log.at_control[i].pitch_rate);
   }
   EXPECT_NE(seen.imus.back().roll, 0);
 }

@@ -61,6 +61,14 @@ RunResult run(const std::string& command, const std::string& input) {
   return result;
 }
 
+RunResult run_reduced_sample(const std::string& script, const std::string& out_dir) {
+  const std::string tools = TOOLS_DIR;
+  const std::string build = tools.substr(0, tools.rfind('/'));
+  // GNU parallel (the sweeps run their walks through it) keeps its state there.
+  return run("PARALLEL_HOME=" + out_dir + ".parallel SOURCE_DATE_EPOCH=0 " + std::string(SOURCE_DIR) + "/samples/" +
+             script + " " + build + " " + out_dir + " --reduced");
+}
+
 std::string without_timestamps(const std::string& text) {
   std::istringstream in(text);
   std::string line, out;

@@ -26,6 +26,10 @@ struct RunResult {
 // Runs a shell command line, optionally feeding `input` on stdin.
 RunResult run(const std::string& command, const std::string& input = {});
 
+// samples/SCRIPT on this build in its reduced form (--reduced), writing into
+// out_dir, with SOURCE_DATE_EPOCH=0 and GNU parallel's state beside out_dir.
+RunResult run_reduced_sample(const std::string& script, const std::string& out_dir);
+
 // Drops every line that starts with "generated at " (SNNS's timestamps).
 std::string without_timestamps(const std::string& text);
 
