@@ -27,6 +27,9 @@ function(add_suite dir label)
   endif()
   add_executable(${dir}_tests ${sources})
   target_link_libraries(${dir}_tests PRIVATE test_support ${SUITE_LIBS} GTest::gtest_main)
+  # GoogleTest's header is a second of every test file's compile time (two
+  # under the sanitizers): parsed once per suite instead.
+  target_precompile_headers(${dir}_tests PRIVATE <gtest/gtest.h> <string> <vector>)
   foreach(tool ${SUITE_TOOLS})
     if(TARGET ${tool})
       add_dependencies(${dir}_tests ${tool})

@@ -49,6 +49,8 @@ const char* const kDetails =
     "(--labels-from) gives for that state, however the robot was moved: the\n"
     "net's targets (DAgger; --beta mixes in the teacher's), or the teacher's own\n"
     "plus --command-noise (DART). A walk's patterns end where it falls.\n"
+    "A walk whose simulation diverges (ODE blowing up, rarely, on a rough floor)\n"
+    "ends there and counts as a fall, with a line on stderr.\n"
     "A trial \"walks\" when it does not fall and covers at least 90% of the\n"
     "distance the teacher walks undisturbed under the same robot and gait\n"
     "options (run once for that reference). Trials use seeds S..S+N-1.\n"
@@ -183,6 +185,11 @@ void run(const po::variables_map& vm) {
   const double reference = is_reference ? results.front().summary.distance : reference_walk.get();
   control::set_reference(results, reference);
 
+  for (const control::TrialResult& r : results)
+    if (r.summary.diverged)
+      std::fprintf(stderr, "ode-runner: %s, trial %d (seed %llu): the simulation diverged at t = %.3f s; counted as a fall\n",
+                   r.controller.c_str(), r.spec.trial + 1, static_cast<unsigned long long>(r.spec.seed),
+                   r.summary.fall_time);
   const std::vector<control::ControllerStats> rows = control::summarise(results);
   if (results.size() == 1) {
     const control::TrialResult& r = results.front();

@@ -47,6 +47,7 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
   robot::RobotModel model = setup.model;
   robot::RunOptions run = setup.run;
   result.push_time = setup.disturbances.apply(spec.seed, model, run);
+  run.divergence_ends_walk = true;
   robot::Teacher teacher(model, setup.teacher);
   run.start_pose = teacher.start_pose();
   std::optional<robot::ReflexTeacher> reflex;

@@ -84,8 +84,9 @@ WalkSetup undisturbed(const WalkSetup& setup);
 // Sets the reference distance of every result.
 void set_reference(std::vector<TrialResult>& results, double reference_distance);
 
-// Runs every trial. Throws std::runtime_error naming the trial when one fails
-// (diverging simulation, non-finite net outputs) after all have stopped.
+// Runs every trial. A trial whose simulation diverges ends there as a fall
+// (summary.diverged). Throws std::runtime_error naming the trial when one
+// fails otherwise (non-finite net outputs, an IK miss) after all have stopped.
 std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<GaitNet>& nets,
                                     const std::vector<TrialSpec>& specs, const TrialOptions& options);
 

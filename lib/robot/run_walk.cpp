@@ -33,23 +33,28 @@ WalkSummary run_walk(const RobotModel& model, const RunOptions& options, GaitCon
     if (observer) observer->physics_step(sim, motor_law.targets());
   };
   motor_law.set_targets(options.start_pose);
-  for (long i = 0; i < settle_steps; ++i) physics_step();
-  metrics.start(sim);
-  for (long c = 0; c < options.control_steps; ++c) {
-    Observation obs;
-    obs.step = c;
-    obs.time = c * options.control_step;
-    obs.angles = sim.joint_angles();
-    obs.bumpers = sim.bumpers();
-    obs.imu = body_imu(sim);
-    const Angles targets = controller.targets(obs);
-    for (double a : targets)
-      if (!std::isfinite(a)) throw std::runtime_error("controller returned a non-finite target at t = " +
-                                                      std::to_string(obs.time) + " s");
-    metrics.control_step(obs);
-    if (observer) observer->control_step(obs, targets, sim);
-    motor_law.set_targets(targets);
-    for (long k = 0; k < substeps; ++k) physics_step();
+  try {
+    for (long i = 0; i < settle_steps; ++i) physics_step();
+    metrics.start(sim);
+    for (long c = 0; c < options.control_steps; ++c) {
+      Observation obs;
+      obs.step = c;
+      obs.time = c * options.control_step;
+      obs.angles = sim.joint_angles();
+      obs.bumpers = sim.bumpers();
+      obs.imu = body_imu(sim);
+      const Angles targets = controller.targets(obs);
+      for (double a : targets)
+        if (!std::isfinite(a)) throw std::runtime_error("controller returned a non-finite target at t = " +
+                                                        std::to_string(obs.time) + " s");
+      metrics.control_step(obs);
+      if (observer) observer->control_step(obs, targets, sim);
+      motor_law.set_targets(targets);
+      for (long k = 0; k < substeps; ++k) physics_step();
+    }
+  } catch (const SimulationError&) {
+    if (!options.divergence_ends_walk) throw;
+    metrics.diverged(sim.time());
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return metrics.finish(sim, wall);

@@ -16,6 +16,10 @@ struct RunOptions {
   long control_steps = 6000;  // 300 s at 0.05 s
   double control_step = 0.05; // s; a whole number of physics steps
   double fall_angle = 45;     // deg, roll or pitch past it counts as a fall
+  // A diverging simulation (SimulationError) ends the walk as a fall
+  // (WalkSummary::diverged) instead of throwing: in a sweep of thousands of
+  // disturbed walks, ODE's rare blow-up on a rough floor is one failed walk.
+  bool divergence_ends_walk = false;
   Angles start_pose{};        // rad, e.g. Teacher::start_pose()
   // Its times (push, errors) are gait times: the clock reads -settle_time at
   // construction and 0 when the gait starts.
@@ -50,7 +54,7 @@ class ObserverList : public WalkObserver {
 };
 
 // Throws std::invalid_argument for bad options and SimulationError when the
-// state becomes non-finite.
+// state becomes non-finite or diverges (unless divergence_ends_walk).
 WalkSummary run_walk(const RobotModel& model, const RunOptions& options, GaitController& controller,
                      WalkObserver* observer = nullptr);
 

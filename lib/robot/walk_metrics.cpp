@@ -36,6 +36,14 @@ void WalkMetrics::physics_step(const Simulation& sim, const Angles& targets) {
   ++gait_physics_steps_;
 }
 
+void WalkMetrics::diverged(double time) {
+  diverged_ = true;
+  if (!fell_) {
+    fell_ = true;
+    fall_time_ = time;
+  }
+}
+
 void WalkMetrics::start(const Simulation& sim) {
   started_ = true;
   const Pose p = sim.body_pose();
@@ -53,8 +61,10 @@ void WalkMetrics::control_step(const Observation& observation) {
 WalkSummary WalkMetrics::finish(const Simulation& sim, double wall_seconds) const {
   WalkSummary s;
   const Pose p = sim.body_pose();
-  s.distance = -(p.position[0] - start_position_[0]);
-  s.lateral_drift = p.position[2] - start_position_[2];
+  if (started_) {  // a walk that diverged while settling has no gait
+    s.distance = -(p.position[0] - start_position_[0]);
+    s.lateral_drift = p.position[2] - start_position_[2];
+  }
   const double gait_time = std::max(0.0, sim.time());
   s.mean_speed = gait_time > 0 ? s.distance / gait_time : 0;
   s.heading_change = deg(unwrapped_yaw_ - start_yaw_);
@@ -62,6 +72,7 @@ WalkSummary WalkMetrics::finish(const Simulation& sim, double wall_seconds) cons
   s.max_pitch = deg(max_pitch_);
   s.fell = fell_;
   s.fall_time = fall_time_;
+  s.diverged = diverged_;
   s.sim_seconds = sim.steps() * sim.physics_step();
   s.wall_seconds = wall_seconds;
   double total = 0;

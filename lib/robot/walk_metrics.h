@@ -27,6 +27,9 @@ struct WalkSummary {
   long control_steps = 0;
   long physics_steps = 0;
   long solver_messages = 0;  // ODE warnings such as "LCP internal error"
+  // The simulation diverged and the walk ended there (RunOptions::
+  // divergence_ends_walk); it then counts as a fall at that time.
+  bool diverged = false;
 };
 
 class WalkMetrics {
@@ -34,6 +37,8 @@ class WalkMetrics {
   explicit WalkMetrics(double fall_angle_deg = 45);
   // Every physics step (settling included), after stepping.
   void physics_step(const Simulation& sim, const Angles& targets);
+  // A diverged simulation ends the walk as a fall at `time` (s).
+  void diverged(double time);
   // Marks the start of the gait (after settling): the reference pose.
   void start(const Simulation& sim);
   // Every control step of the gait, with the observation the controller got.
@@ -47,6 +52,7 @@ class WalkMetrics {
   double start_yaw_ = 0, last_yaw_ = 0, unwrapped_yaw_ = 0;
   double max_roll_ = 0, max_pitch_ = 0;
   bool fell_ = false;
+  bool diverged_ = false;
   double fall_time_ = 0;
   std::array<double, 3> squared_error_{};
   long gait_physics_steps_ = 0;

@@ -116,6 +116,24 @@ TEST(Walk, DivergenceStopsWithTheTimeAndStep) {
   }
 }
 
+TEST(Walk, ADivergenceCanEndTheWalkAsAFall) {
+  const RobotModel m;
+  Teacher teacher(m, TeacherOptions{});
+  RunOptions o = short_run(teacher, 40);
+  o.simulation.max_speed = 0.25;  // m/s: the swing's paws pass it, the settling does not
+  o.divergence_ends_walk = true;
+  const WalkSummary s = run_walk(m, o, teacher);
+  EXPECT_TRUE(s.diverged);
+  EXPECT_TRUE(s.fell);
+  EXPECT_GT(s.fall_time, 0.0);
+  EXPECT_LT(s.fall_time, 2.0);
+  EXPECT_LT(s.sim_seconds, 3.0) << "the walk ended at the divergence";
+  EXPECT_TRUE(std::isfinite(s.distance));
+  const WalkSummary plain = run_walk(m, short_run(teacher, 40), teacher);
+  EXPECT_FALSE(plain.diverged);
+  EXPECT_FALSE(plain.fell);
+}
+
 TEST(Walk, LateralPushRollsTheBodyAndAHardOneTopplesIt) {
   const RobotModel m;
   Teacher teacher(m, TeacherOptions{});
