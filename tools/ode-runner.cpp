@@ -187,9 +187,10 @@ void run(const po::variables_map& vm) {
 
   for (const control::TrialResult& r : results)
     if (r.summary.diverged)
-      std::fprintf(stderr, "ode-runner: %s, trial %d (seed %llu): the simulation diverged at t = %.3f s; counted as a fall\n",
-                   r.controller.c_str(), r.spec.trial + 1, static_cast<unsigned long long>(r.spec.seed),
-                   r.summary.fall_time);
+      std::fprintf(stderr,
+                   "ode-runner: %s, trial %d (seed %llu): the simulation diverged; the walk ended there and counts "
+                   "as a fall\n",
+                   r.controller.c_str(), r.spec.trial + 1, static_cast<unsigned long long>(r.spec.seed));
   const std::vector<control::ControllerStats> rows = control::summarise(results);
   if (results.size() == 1) {
     const control::TrialResult& r = results.front();
