@@ -35,8 +35,9 @@ function(add_suite dir label)
       add_dependencies(${dir}_tests ${tool})
     endif()
   endforeach()
-  if(SUITE_WHOLE)
-    # One CTest test for the whole program: its tests share one costly set-up.
+  # One CTest test for the whole program: its tests share one costly set-up,
+  # or (sanitizers) each process start, slow under ASan, is paid once.
+  if(SUITE_WHOLE OR SANITIZE)
     add_test(NAME ${dir} COMMAND ${dir}_tests)
     set_tests_properties(${dir} PROPERTIES LABELS ${label})
   else()
@@ -95,4 +96,13 @@ if(VALGRIND AND TARGET elman_tests)
            COMMAND ${VALGRIND} --tool=none -q --trace-children=yes $<TARGET_FILE:elman_interop_tests>
                    --gtest_filter=*GoldenTrain*)
   set_tests_properties(elman_without_avx512 elman_interop_without_avx512 PROPERTIES LABELS portable)
+  # The longest test of all (about 80 s): started first, so that a parallel
+  # ctest (-j) runs the rest beside it instead of waiting for it at the end.
+  set_tests_properties(elman_interop_without_avx512 PROPERTIES COST 1000)
 endif()
+# The next longest, the end-to-end runs, right after it.
+foreach(whole pipeline beyond viewer)
+  if(TEST ${whole})
+    set_tests_properties(${whole} PROPERTIES COST 500)
+  endif()
+endforeach()
