@@ -157,9 +157,8 @@ void run(const po::variables_map& vm) {
   for (int c = 0; c < controllers; ++c)
     for (int t = 0; t < trials; ++t) specs.push_back({kind, kind == ControllerKind::Net ? c : -1, t, setup.seed + t});
   if (options.label_patterns && kind == ControllerKind::Net && nets.size() > 1) {
-    const std::size_t inputs = nets.front().plugin ? nets.front().plugin->entry().inputs : nets.front().net.inputs.size();
     for (const control::GaitNet& n : nets)
-      if ((n.plugin ? n.plugin->entry().inputs : n.net.inputs.size()) != inputs)
+      if (control::gait_net_inputs(n) != control::gait_net_inputs(nets.front()))
         throw cli::UsageError("--label-patterns: the nets have different input counts (" + n.name + ")");
   }
   options.record = vm.count("record") > 0;
@@ -210,9 +209,9 @@ void run(const po::variables_map& vm) {
   }
   if (options.record) cli::write_output(vm["record"].as<std::string>(), results.front().trajectory);
   if (options.label_patterns) {
-    const int inputs = kind != ControllerKind::Net ? (options.label_imu ? control::kGaitImuInputs : control::kGaitInputs)
-                       : nets.front().plugin       ? nets.front().plugin->entry().inputs
-                                                   : static_cast<int>(nets.front().net.inputs.size());
+    const int inputs = kind == ControllerKind::Net ? control::gait_net_inputs(nets.front())
+                       : options.label_imu         ? control::kGaitImuInputs
+                                                   : control::kGaitInputs;
     const snns::PatternSet set = control::label_pattern_set(results, inputs);
     if (set.patterns.empty()) throw std::runtime_error("--label-patterns: every walk fell at once; nothing written");
     cli::write_output(vm["label-patterns"].as<std::string>(), snns::write_pattern_file(set, snns::generated_at_now()));

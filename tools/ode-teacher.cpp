@@ -2,6 +2,7 @@
 // ellipse + IK) and writes SNNS training patterns from the walk.
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 
 #include "formats/pattern_file.h"
@@ -9,14 +10,13 @@
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
 #include "lib/control/gait_io.h"
+#include "lib/control/rollout.h"
 #include "lib/control/teacher_patterns.h"
 #include "lib/control/trajectory.h"
 #include "lib/control/walk_setup.h"
 #include "lib/robot/run_walk.h"
 #include "lib/robot/reflex_teacher.h"
 #include "lib/robot/teacher.h"
-#include "lib/control/rollout.h"
-#include <optional>
 
 namespace {
 

@@ -28,16 +28,9 @@ std::unique_ptr<robot::GaitController> net_controller(const WalkSetup& setup, co
   net_options.sensor_noise_deg = setup.disturbances.sensor_noise_deg;
   net_options.imu_noise_deg = setup.disturbances.imu_noise_deg;
   net_options.noise_seed = spec.seed;
-  if (gait_net.plugin) {
-    const GaitIo io = GaitIo::for_inputs(model, setup.margin, gait_net.plugin->entry().inputs, gait_net.name);
-    return std::make_unique<PluginGaitController>(*gait_net.plugin, io, net_options);
-  }
-  const GaitIo io = GaitIo::for_inputs(model, setup.margin, static_cast<int>(gait_net.net.inputs.size()), gait_net.name);
+  const GaitIo io = GaitIo::for_inputs(model, setup.margin, gait_net_inputs(gait_net), gait_net.name);
+  if (gait_net.plugin) return std::make_unique<PluginGaitController>(*gait_net.plugin, io, net_options);
   return std::make_unique<NetGaitController>(gait_net.net, io, net_options);
-}
-
-int net_inputs(const GaitNet& gait_net) {
-  return gait_net.plugin ? gait_net.plugin->entry().inputs : static_cast<int>(gait_net.net.inputs.size());
 }
 
 TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, const TrialSpec& spec,
@@ -61,7 +54,7 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
     const GaitNet& gait_net = nets.at(spec.net);
     result.controller = gait_net.name;
     learner = net_controller(setup, model, gait_net, spec, options);
-    inputs = net_inputs(gait_net);
+    inputs = gait_net_inputs(gait_net);
     if (options.label_patterns)
       expert = options.labeller == ControllerKind::Reflex ? static_cast<robot::GaitController*>(&*reflex) : &teacher;
   } else {
@@ -146,6 +139,10 @@ std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<Ga
     }
   }
   return results;
+}
+
+int gait_net_inputs(const GaitNet& gait_net) {
+  return gait_net.plugin ? gait_net.plugin->entry().inputs : static_cast<int>(gait_net.net.inputs.size());
 }
 
 const char* teacher_name(ControllerKind kind) {

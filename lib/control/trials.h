@@ -33,6 +33,9 @@ struct GaitNet {
   std::shared_ptr<const NetPlugin> plugin;
 };
 
+// The input units of a gait net (16, or 20 with the IMU).
+int gait_net_inputs(const GaitNet& gait_net);
+
 struct TrialSpec {
   ControllerKind kind = ControllerKind::Teacher;
   int net = -1;    // index into the nets, for ControllerKind::Net
