@@ -32,7 +32,7 @@ positional=()
 for a in "$@"; do
   case $a in
     --reduced) reduced=1 ;;
-    -h|--help) sed -n '2,27p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
     -*) echo "beyond.sh: unknown option $a" >&2; exit 1 ;;
     *) positional+=("$a") ;;
   esac
