@@ -18,7 +18,6 @@
 namespace control {
 namespace {
 
-
 // The learner of a net trial, over the gait rule its input count names.
 std::unique_ptr<robot::GaitController> net_controller(const WalkSetup& setup, const robot::RobotModel& model,
                                                       const GaitNet& gait_net, const TrialSpec& spec,
