@@ -105,7 +105,7 @@ robot::Angles AngleNoise::operator()(const robot::Angles& measured) {
 }
 
 ImuNoise::ImuNoise(double sd_deg, std::uint64_t seed, const std::string& what)
-    : sd_(robot::rad(sd_deg)), gaussian_(seed) {
+    : sd_(robot::rad(sd_deg)), gaussian_(seed ^ 0x5bd1e9955bd1e995ULL) {
   if (!(sd_deg >= 0)) throw std::invalid_argument(what + " must not be negative");
 }
 

@@ -80,7 +80,8 @@ class AngleNoise {
 };
 
 // Seeded Gaussian noise on an IMU reading: the same SD in degrees on roll and
-// pitch and in degrees per second on their rates.
+// pitch and in degrees per second on their rates. Given the seed of an
+// AngleNoise, it draws from a stream of its own.
 class ImuNoise {
  public:
   // Throws std::invalid_argument ("WHAT must not be negative") for sd_deg < 0.

@@ -32,7 +32,7 @@ NetGaitController::NetGaitController(const elman::ElmanNetwork& net, const GaitI
     : net_(net),
       io_(io),
       noise_(options.sensor_noise_deg, options.noise_seed, "sensor noise"),
-      imu_noise_(options.imu_noise_deg, options.noise_seed ^ kImuNoiseStream, "IMU noise"),
+      imu_noise_(options.imu_noise_deg, options.noise_seed, "IMU noise"),
       state_(elman::je_order_start(net, options.context_init)),
       inputs_(io.inputs()),
       outputs_(kGaitOutputs) {

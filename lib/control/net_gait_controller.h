@@ -22,9 +22,6 @@ struct NetGaitControllerOptions {
   std::uint64_t noise_seed = 1;
 };
 
-// The IMU noise's seed is the angle noise's with these bits flipped, so the
-// two draw independent numbers.
-constexpr std::uint64_t kImuNoiseStream = 0x5bd1e9955bd1e995ULL;
 
 class NetGaitController : public robot::GaitController {
  public:

@@ -37,7 +37,7 @@ PluginGaitController::PluginGaitController(const NetPlugin& plugin, const GaitIo
     : entry_(plugin.entry()),
       io_(io),
       noise_(options.sensor_noise_deg, options.noise_seed, "sensor noise"),
-      imu_noise_(options.imu_noise_deg, options.noise_seed ^ kImuNoiseStream, "IMU noise"),
+      imu_noise_(options.imu_noise_deg, options.noise_seed, "IMU noise"),
       state_((entry_.state_size + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t)),
       inputs_(io.inputs()),
       outputs_(kGaitOutputs) {

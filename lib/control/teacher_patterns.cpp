@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "lib/control/net_gait_controller.h"
 
 namespace control {
 
@@ -10,7 +9,7 @@ TeacherPatterns::TeacherPatterns(const GaitIo& io, double input_noise_deg, std::
                                  const ExpertRollout* labels, double fall_angle_deg)
     : io_(io),
       noise_(input_noise_deg, seed, "input noise"),
-      imu_noise_(input_noise_deg, seed ^ kImuNoiseStream, "input noise"),
+      imu_noise_(input_noise_deg, seed, "input noise"),
       labels_(labels),
       fall_angle_(robot::rad(fall_angle_deg)) {}
 

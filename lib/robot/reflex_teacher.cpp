@@ -22,7 +22,7 @@ IkOptions closed_form(IkOptions ik) {
 }  // namespace
 
 ReflexTeacher::ReflexTeacher(const RobotModel& model, const TeacherOptions& teacher, const ReflexOptions& reflex)
-    : model_(model), teacher_(teacher), reflex_(reflex), gait_(teacher.gait), ik_(model, closed_form(teacher.ik)) {
+    : teacher_(teacher), reflex_(reflex), gait_(teacher.gait), ik_(model, closed_form(teacher.ik)) {
   if (!(reflex.roll_gain >= 0 && reflex.pitch_gain >= 0 && reflex.rate_time >= 0 && reflex.max_offset >= 0))
     throw std::invalid_argument("reflex gains, rate time and largest offset must not be negative");
   const Teacher nominal(model, teacher);  // checks the ellipse itself

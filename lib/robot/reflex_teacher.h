@@ -45,7 +45,6 @@ class ReflexTeacher : public GaitController {
   const IkStatistics& statistics() const { return statistics_; }
 
  private:
-  RobotModel model_;
   TeacherOptions teacher_;
   ReflexOptions reflex_;
   Gait gait_;

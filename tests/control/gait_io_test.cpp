@@ -136,6 +136,9 @@ TEST(ImuNoise, SeededOnEveryReadingAndNothingAtZero) {
     EXPECT_NE(d, 0);
     EXPECT_LT(std::abs(d), rad(6));  // 6 SD
   }
+  // Beside the angle noise of the same seed, it draws numbers of its own.
+  control::AngleNoise angles(1, 5, "sensor noise");
+  EXPECT_NE(angles(Angles{})[0], control::ImuNoise(1, 5, "IMU noise")(Imu{}).roll);
   EXPECT_THROW(control::ImuNoise(-1, 1, "IMU noise"), std::invalid_argument);
 }
 

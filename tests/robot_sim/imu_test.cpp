@@ -22,13 +22,19 @@ class ImuLog : public WalkObserver {
   std::vector<Imu> imus, at_control;
 };
 
-TEST(Imu, RatesIntegrateToTheAnglesAndObservationsCarryTheReading) {
+// The teacher's walk of `steps` control steps, pushed by 4 N·s at `push` s.
+RunOptions pushed_walk(const Teacher& teacher, long steps, double push) {
+  RunOptions o;
+  o.control_steps = steps;
+  o.start_pose = teacher.start_pose();
+  o.simulation.pushes = {{push, 4.0}};
+  return o;
+}
+
+TEST(Imu, RatesIntegrateToTheAngles) {
   const RobotModel m;
   Teacher teacher(m, TeacherOptions{});
-  RunOptions o;
-  o.control_steps = 40;
-  o.start_pose = teacher.start_pose();
-  o.simulation.pushes = {{0.5, 4.0}};
+  const RunOptions o = pushed_walk(teacher, 40, 0.5);
   ImuLog log;
   run_walk(m, o, teacher, &log);
   const double h = o.simulation.physics_step;
@@ -62,13 +68,9 @@ class Seen : public GaitController {
 TEST(Imu, TheControllerSeesTheReadingOfItsControlStep) {
   const RobotModel m;
   Teacher teacher(m, TeacherOptions{});
-  RunOptions o;
-  o.control_steps = 20;
-  o.start_pose = teacher.start_pose();
-  o.simulation.pushes = {{0.2, 4.0}};
   Seen seen(teacher);
   ImuLog log;
-  run_walk(m, o, seen, &log);
+  run_walk(m, pushed_walk(teacher, 20, 0.2), seen, &log);
   ASSERT_EQ(seen.imus.size(), 20u);
   for (std::size_t i = 0; i < seen.imus.size(); ++i) {
     EXPECT_EQ(seen.imus[i].roll, log.at_control[i].roll);
