@@ -7,7 +7,8 @@
 # reported as such: it is not a fall, it is physics that broke.
 #
 #   bench/physics_agreement.sh TOOLS_DIR [--trials N] [--duration S] -- FLAGS...
-# e.g. bench/physics_agreement.sh build/tools -- --physics-step 0.01
+# e.g. bench/physics_agreement.sh build/tools -- --paw-contact corners --motor-rows boxed --physics-step 0.005 --no-step-split
+# (the default against the physics before it)
 set -euo pipefail
 
 tools=$1

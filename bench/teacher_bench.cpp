@@ -1,9 +1,9 @@
 // Real-time factor of the teacher walk (1 s settle + 300 s gait by default)
-// for the default configuration and faster ones, with the gait change
-// (distance against the default) that each costs. Also the IK alone. Every
-// configuration faster than the default breaks somewhere else: on rough
-// floors or after pushes the simulation diverges from 10 ms on, and fewer
-// contact points change survival (bench/physics_agreement.sh measures both).
+// for the default physics (sole contact, speculative motor rows, 10 ms, step
+// split), the one before it (4 corners, boxed motor rows, 5 ms), each change
+// alone, and other configurations, with the gait change (distance against
+// the default) that each costs. Also the IK alone. Survival under the
+// robustness table's disturbances is bench/physics_agreement.sh's part.
 //   teacher_bench [--seconds S] [--repeat R] [--only TEXT]
 // (--only runs the configurations whose name contains TEXT, and the default
 // first as the reference.)
@@ -24,7 +24,9 @@ using namespace robot;
 
 struct Config {
   const char* name;
+  PawContact paw;
   int contacts;
+  MotorRows motors;
   IkMethod ik;
   double physics_step;
   bool table;
@@ -40,6 +42,7 @@ double cpu_now() {
 
 WalkSummary walk(const Config& c, long steps, double& cpu) {
   RobotModel model;
+  model.contact.paw_contact = c.paw;
   model.contact.max_points = c.contacts;
   TeacherOptions t;
   t.ik.method = c.ik;
@@ -49,6 +52,7 @@ WalkSummary walk(const Config& c, long steps, double& cpu) {
   o.control_steps = steps;
   o.start_pose = teacher.start_pose();
   o.simulation.physics_step = c.physics_step;
+  o.simulation.motor_rows = c.motors;
   const double start = cpu_now();
   WalkSummary s = run_walk(model, o, teacher);
   cpu = cpu_now() - start;
@@ -79,20 +83,26 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--only")) only = argv[i + 1];
   }
   const long steps = static_cast<long>(seconds / 0.05 + 0.5);
+  constexpr PawContact S = PawContact::Sole, C = PawContact::Corners;
+  constexpr MotorRows Spec = MotorRows::Speculative, Box = MotorRows::Boxed;
+  constexpr IkMethod P = IkMethod::Powell, A = IkMethod::Analytic;
   const std::vector<Config> configs = {
-      {"default (4 contacts, Powell, 5 ms)", 4, IkMethod::Powell, 0.005, false},
-      {"4 contacts, analytic IK", 4, IkMethod::Analytic, 0.005, false},
-      {"2 contacts, Powell", 2, IkMethod::Powell, 0.005, false},
-      {"1 contact, Powell", 1, IkMethod::Powell, 0.005, false},
-      {"1 contact, Powell table", 1, IkMethod::Powell, 0.005, true},
-      {"1 contact, analytic IK", 1, IkMethod::Analytic, 0.005, false},
-      {"4 contacts, Powell, 10 ms", 4, IkMethod::Powell, 0.010, false},
-      {"4 contacts, Powell table, 10 ms", 4, IkMethod::Powell, 0.010, true},
-      {"2 contacts, Powell, 10 ms", 2, IkMethod::Powell, 0.010, false},
-      {"2 contacts, Powell, 12.5 ms", 2, IkMethod::Powell, 0.0125, false},
-      {"2 contacts, Powell, 16.7 ms", 2, IkMethod::Powell, 0.05 / 3, false},
-      {"1 contact, Powell table, 10 ms", 1, IkMethod::Powell, 0.010, true},
+      {"default (sole, speculative motors, 10 ms, Powell)", S, 4, Spec, P, 0.010, false},
+      {"before (4 corners, boxed motors, 5 ms, Powell)", C, 4, Box, P, 0.005, false},
+      {"sole alone (boxed motors, 5 ms)", S, 4, Box, P, 0.005, false},
+      {"speculative motors alone (4 corners, 5 ms)", C, 4, Spec, P, 0.005, false},
+      {"10 ms alone (4 corners, boxed motors)", C, 4, Box, P, 0.010, false},
+      {"default, analytic IK", S, 4, Spec, A, 0.010, false},
+      {"default, Powell table", S, 4, Spec, P, 0.010, true},
+      {"default at 5 ms", S, 4, Spec, P, 0.005, false},
+      {"4 corners, analytic IK, 5 ms", C, 4, Box, A, 0.005, false},
+      {"2 corners, 5 ms", C, 2, Box, P, 0.005, false},
+      {"1 corner, 5 ms", C, 1, Box, P, 0.005, false},
+      {"2 corners, 10 ms", C, 2, Box, P, 0.010, false},
+      {"2 corners, 12.5 ms", C, 2, Box, P, 0.0125, false},
+      {"1 corner, Powell table, 10 ms", C, 1, Box, P, 0.010, true},
   };
+
   std::printf("config\tdistance_m\tdistance_vs_default_pct\tlateral_drift_m\tmax_roll_deg\tfell\twall_s\trtf_wall\tcpu_s\trtf_cpu\n");
   double reference = 0;
   for (const Config& c : configs)

@@ -34,6 +34,7 @@ const NumberOption kNumbers[] = {
   {"length", "step length l (cm)", 100, [](WalkSetup& s) -> double& { return s.teacher.gait.length; }},
   {"height", "swing height h (cm)", 100, [](WalkSetup& s) -> double& { return s.teacher.gait.height; }},
   {"physics-step", "dWorldStep size (s)", 1, [](WalkSetup& s) -> double& { return s.run.simulation.physics_step; }},
+  {"stop-fudge", "share of tau_max ODE applies at once to a joint on a stop driven away from it (ODE's default: 1)", 1, [](WalkSetup& s) -> double& { return s.run.simulation.stop_fudge_factor; }},
   {"body-mass", "body box mass (kg)", 1, [](WalkSetup& s) -> double& { return s.model.body_mass; }},
   {"hip-z", "lateral hip offset from the centre line (cm)", 100, [](WalkSetup& s) -> double& { return s.model.hip_z; }},
   {"kp", "contact stiffness per point (N/m)", 1, [](WalkSetup& s) -> double& { return s.model.contact.stiffness; }},
@@ -97,6 +98,12 @@ void add_walk_options(po::options_description& options) {
     ("ik-table", "solve the IK once per gait phase and reuse it (the teacher is periodic)")
     ("no-touchdown", "reflex teacher without touchdown on contact (posture reflex only)")
     ("solver", po::value<std::string>()->default_value("step"), "step (dWorldStep) or quick (dWorldQuickStep)")
+    ("paw-contact", po::value<std::string>()->default_value("sole"),
+     "sole (a flat paw as one contact carrying its sole's wrench) or corners (every point ODE finds; "
+     "the physics before, with --physics-step 0.005 --motor-rows boxed --no-step-split --stop-fudge 1)")
+    ("motor-rows", po::value<std::string>()->default_value("speculative"),
+     "speculative (solve with unbounded motors, again with tau_max only where needed) or boxed")
+    ("no-step-split", "keep a physics step whose LCP solve failed instead of redoing it as two half steps")
     ("push", po::value<std::string>(), "lateral push IMPULSE[@TIME] on the body (N s along +z, gait time s; "
                                        "without @TIME a time drawn from the seed)");
   // clang-format on
@@ -126,6 +133,9 @@ WalkSetup walk_setup(const po::variables_map& vm) {
   if (!(setup.disturbances.push_every >= 0)) throw cli::UsageError("--push-every must not be negative");
   if (!(setup.disturbances.command_noise_deg >= 0)) throw cli::UsageError("--command-noise must not be negative");
   setup.run.simulation.solver = robot::solver_by_name(vm["solver"].as<std::string>());
+  setup.model.contact.paw_contact = robot::paw_contact_by_name(vm["paw-contact"].as<std::string>());
+  setup.run.simulation.motor_rows = robot::motor_rows_by_name(vm["motor-rows"].as<std::string>());
+  setup.run.simulation.split_failed_steps = vm.count("no-step-split") == 0;
   setup.seed = vm["seed"].as<std::uint64_t>();
   if (vm.count("push")) parse_push(vm["push"].as<std::string>(), setup.disturbances);
   return setup;
@@ -135,11 +145,12 @@ std::string walk_settings_tsv(const po::variables_map& vm) {
   std::string tsv = "option\tvalue\n";
   auto row = [&tsv](const std::string& name, const std::string& value) { tsv += name + "\t" + value + "\n"; };
   row("seed", std::to_string(vm["seed"].as<std::uint64_t>()));
-  for (const char* name : {"gait", "ik", "solver"}) row(name, vm[name].as<std::string>());
+  for (const char* name : {"gait", "ik", "solver", "paw-contact", "motor-rows"}) row(name, vm[name].as<std::string>());
   for (const char* name : {"phases", "push"})
     if (vm.count(name)) row(name, vm[name].as<std::string>());
   row("ik-table", vm.count("ik-table") ? "1" : "0");
   row("no-touchdown", vm.count("no-touchdown") ? "1" : "0");
+  row("no-step-split", vm.count("no-step-split") ? "1" : "0");
   for (const NumberOption& o : kNumbers) {
     char text[32];
     std::snprintf(text, sizeof text, "%.9g", vm[o.name].as<double>());

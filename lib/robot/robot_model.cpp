@@ -1,5 +1,7 @@
 #include "lib/robot/robot_model.h"
 
+#include <stdexcept>
+
 #include <boost/math/constants/constants.hpp>
 
 namespace robot {
@@ -27,6 +29,12 @@ RobotModel::RobotModel()
 
 std::array<double, 3> RobotModel::hip_position(int leg) const {
   return {is_front(leg) ? -hip_x : hip_x, hip_y, is_left(leg) ? hip_z : -hip_z};
+}
+
+PawContact paw_contact_by_name(const std::string& name) {
+  if (name == "corners") return PawContact::Corners;
+  if (name == "sole") return PawContact::Sole;
+  throw std::invalid_argument("unknown paw contact \"" + name + "\" (known: corners, sole)");
 }
 
 double RobotModel::total_mass() const {

@@ -37,13 +37,27 @@ struct Range {
   double lo, hi;  // rad
 };
 
+// How a paw's contact with the floor enters the solver.
+enum class PawContact {
+  Corners,  // every point ODE finds (up to max_points per geom pair), 3 rows each
+  Sole,     // a flat paw's points as one wrench at its sole's centre (sole_contact.h), 6 rows
+};
+// "corners" or "sole"; throws std::invalid_argument otherwise.
+PawContact paw_contact_by_name(const std::string& name);
+
 // Contact and solver parameters (KNOWN-GOOD §6).
 struct ContactModel {
-  // Contact points per geom pair. 1 or 2 points step 2.7x / 1.8x cheaper and
-  // walk the same on a flat floor (distance within 0.2%), but a paw on fewer
-  // points rolls over more easily: with 2, 5 N·s pushes topple 13 of 20
-  // teacher walks (4 points: 8 of 20); with 1 (at 10 ms), even 3 N·s pushes
-  // topple 7 of 20 (README, "Simulation speed").
+  // Sole: the same support (tipping and spin bounds of the whole sole) at
+  // half the rows, which is what makes the 10 ms default 150x real time; its
+  // survival under every disturbance of the robustness table agrees with the
+  // corners' (README, "Simulation speed"). Corners: the physics before.
+  PawContact paw_contact = PawContact::Sole;
+  // Contact points per geom pair. With Corners, 1 or 2 points step 2.7x /
+  // 1.8x cheaper and walk the same on a flat floor (distance within 0.2%),
+  // but a paw on fewer points rolls over more easily: with 2, 5 N·s pushes
+  // topple 13 of 20 teacher walks (4 points: 8 of 20); with 1 (at 10 ms),
+  // even 3 N·s pushes topple 7 of 20 (README, "Simulation speed"). Sole
+  // needs all 4 to see the sole's extent.
   int max_points = 4;
   double friction = 1.0;          // Coulomb mu (dContactApprox1: a ratio, not newtons)
   double stiffness = 1e5;         // kp per point, N/m

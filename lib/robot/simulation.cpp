@@ -2,6 +2,8 @@
 
 #include <ode/ode.h>
 
+#include "lib/robot/sole_contact.h"
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -17,8 +19,14 @@ namespace {
 
 // ODE's non-fatal messages (e.g. "LCP internal error, s <= 0" with paws on
 // floor boxes) are counted instead of printed: a run goes on after them.
+// ODE reports in the thread that steps, so the thread's own count tells a
+// step whether its solve failed.
 std::atomic<long> ode_messages{0};
-void count_ode_message(int, const char*, va_list) { ++ode_messages; }
+thread_local long thread_ode_messages = 0;
+void count_ode_message(int, const char*, va_list) {
+  ++ode_messages;
+  ++thread_ode_messages;
+}
 
 // dInitODE2/dCloseODE once per process, however many Simulations exist.
 class OdeLibrary {
@@ -57,6 +65,38 @@ struct GeomTag {
 
 constexpr int kMaxContactPoints = 64;
 
+// What a re-solve needs of a body: the state and the forces accumulated for
+// the step (the push), which dWorldStep clears.
+struct BodyState {
+  dReal position[3], quaternion[4], linear[3], angular[3], force[3], torque[3];
+};
+
+BodyState save(dBodyID b) {
+  BodyState s;
+  const dReal* p = dBodyGetPosition(b);
+  const dReal* q = dBodyGetQuaternion(b);
+  const dReal* v = dBodyGetLinearVel(b);
+  const dReal* w = dBodyGetAngularVel(b);
+  const dReal* f = dBodyGetForce(b);
+  const dReal* t = dBodyGetTorque(b);
+  std::copy(p, p + 3, s.position);
+  std::copy(q, q + 4, s.quaternion);
+  std::copy(v, v + 3, s.linear);
+  std::copy(w, w + 3, s.angular);
+  std::copy(f, f + 3, s.force);
+  std::copy(t, t + 3, s.torque);
+  return s;
+}
+
+void restore(dBodyID b, const BodyState& s) {
+  dBodySetPosition(b, s.position[0], s.position[1], s.position[2]);
+  dBodySetQuaternion(b, s.quaternion);
+  dBodySetLinearVel(b, s.linear[0], s.linear[1], s.linear[2]);
+  dBodySetAngularVel(b, s.angular[0], s.angular[1], s.angular[2]);
+  dBodySetForce(b, s.force[0], s.force[1], s.force[2]);
+  dBodySetTorque(b, s.torque[0], s.torque[1], s.torque[2]);
+}
+
 }  // namespace
 
 struct Simulation::Ode {
@@ -73,6 +113,32 @@ struct Simulation::Ode {
   std::array<dJointID, kJoints> hinges{};
   GeomTag body_tag{-1, -1};
   std::array<std::array<GeomTag, 3>, kLegs> link_tags{};
+  std::array<dJointFeedback, kJoints> feedback{};
+  // The floor's geoms as the robot's broad phase sees them (collide_floor).
+  struct FloorGeom {
+    dGeomID geom;
+    int order;        // position in the floor space's list
+    dReal aabb[6];    // static: the floor never moves
+  };
+  std::vector<FloorGeom> floor_by_x;  // bounded geoms, by aabb[0]
+  std::vector<FloorGeom> unbounded;   // the plane
+  dReal widest_x = 0;                 // m, the largest aabb[1] - aabb[0] of floor_by_x
+  std::vector<const FloorGeom*> near;  // collide_floor's, kept to reuse its memory
+  // PawContact::Sole: each paw's points of this solver step, normals into the paw.
+  std::array<std::vector<dContactGeom>, kLegs> paw_points;
+
+  std::array<BodyState, 1 + 3 * kLegs> save_bodies() const {
+    std::array<BodyState, 1 + 3 * kLegs> s;
+    s[0] = save(body);
+    for (int leg = 0; leg < kLegs; ++leg)
+      for (int k = 0; k < 3; ++k) s[1 + 3 * leg + k] = save(links[leg][k]);
+    return s;
+  }
+  void restore_bodies(const std::array<BodyState, 1 + 3 * kLegs>& s) const {
+    restore(body, s[0]);
+    for (int leg = 0; leg < kLegs; ++leg)
+      for (int k = 0; k < 3; ++k) restore(links[leg][k], s[1 + 3 * leg + k]);
+  }
 
   ~Ode() {
     if (contacts) dJointGroupDestroy(contacts);
@@ -106,13 +172,11 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
       throw std::invalid_argument("push times must be in order");
   }
   if (!(options.motor_scale >= 0)) throw std::invalid_argument("motor scale must not be negative");
+  if (!(options.stop_fudge_factor >= 0 && options.stop_fudge_factor <= 1))
+    throw std::invalid_argument("stop fudge factor must be in [0, 1]");
   if (!(options.rough.max_height >= 0)) throw std::invalid_argument("rough floor height must not be negative");
   for (double a : start_pose)
     if (!std::isfinite(a)) throw std::invalid_argument("start pose is not finite");
-  // Spring-damper per contact point, as ERP/CFM for this step.
-  soft_erp_ = h * c.stiffness / (h * c.stiffness + c.damping);
-  soft_cfm_ = 1.0 / (h * c.stiffness + c.damping);
-
   messages_at_start_ = ode_messages;
   Ode& o = *ode_;
   // ODE's one global random generator would otherwise carry over from
@@ -132,6 +196,7 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
   o.floor_space = dHashSpaceCreate(nullptr);
   o.contacts = dJointGroupCreate(0);
   build_floor();
+  index_floor();
 
   auto make_box = [&](const Size3& size, double mass, const std::array<double, 3>& at, GeomTag* tag) {
     dBodyID b = dBodyCreate(o.world);
@@ -165,6 +230,8 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
       const Range r = model.limit(leg, k);
       dJointSetHingeParam(j, dParamLoStop, r.lo);
       dJointSetHingeParam(j, dParamHiStop, r.hi);
+      dJointSetHingeParam(j, dParamFudgeFactor, options.stop_fudge_factor);
+      dJointSetFeedback(j, &o.feedback[joint_index(leg, k)]);
       o.hinges[joint_index(leg, k)] = j;
       parent = b;
     }
@@ -178,6 +245,63 @@ Solver solver_by_name(const std::string& name) {
   if (name == "step") return Solver::Step;
   if (name == "quick") return Solver::QuickStep;
   throw std::invalid_argument("unknown solver \"" + name + "\" (known: step, quick)");
+}
+
+MotorRows motor_rows_by_name(const std::string& name) {
+  if (name == "boxed") return MotorRows::Boxed;
+  if (name == "speculative") return MotorRows::Speculative;
+  throw std::invalid_argument("unknown motor rows \"" + name + "\" (known: boxed, speculative)");
+}
+
+void Simulation::index_floor() {
+  Ode& o = *ode_;
+  const int n = dSpaceGetNumGeoms(o.floor_space);
+  for (int i = 0; i < n; ++i) {
+    Ode::FloorGeom f{dSpaceGetGeom(o.floor_space, i), i, {}};
+    dGeomGetAABB(f.geom, f.aabb);
+    if (std::isfinite(f.aabb[0]) && std::isfinite(f.aabb[1])) {
+      o.floor_by_x.push_back(f);
+      o.widest_x = std::max(o.widest_x, f.aabb[1] - f.aabb[0]);
+    } else {
+      o.unbounded.push_back(f);
+    }
+  }
+  std::sort(o.floor_by_x.begin(), o.floor_by_x.end(),
+            [](const Ode::FloorGeom& a, const Ode::FloorGeom& b) { return a.aabb[0] < b.aabb[0]; });
+}
+
+// ODE's hash space tests a geom against every geom in it (its collide2 is a
+// linear scan): 13 x 1000 box tests a step, 28% of a rough-floor walk. This
+// finds the few floor geoms under the robot by their x range instead, and
+// calls collide_pair for the same pairs in the same order as
+// dSpaceCollide2(robot space, floor space): robot geoms in their list
+// order, floor geoms in theirs, where the bounding boxes overlap.
+void Simulation::collide_floor() {
+  Ode& o = *ode_;
+  const int robot_geoms = dSpaceGetNumGeoms(o.robot_space);
+  std::array<std::array<dReal, 6>, 1 + 3 * kLegs> boxes;
+  dReal lo_x = dInfinity, hi_x = -dInfinity;
+  for (int i = 0; i < robot_geoms; ++i) {
+    dGeomGetAABB(dSpaceGetGeom(o.robot_space, i), boxes[i].data());
+    lo_x = std::min(lo_x, boxes[i][0]);
+    hi_x = std::max(hi_x, boxes[i][1]);
+  }
+  std::vector<const Ode::FloorGeom*>& near = o.near;
+  near.clear();
+  for (const Ode::FloorGeom& f : o.unbounded) near.push_back(&f);
+  const auto first = std::lower_bound(o.floor_by_x.begin(), o.floor_by_x.end(), lo_x - o.widest_x,
+                                      [](const Ode::FloorGeom& f, dReal x) { return f.aabb[0] < x; });
+  for (auto f = first; f != o.floor_by_x.end() && f->aabb[0] <= hi_x; ++f)
+    if (f->aabb[1] >= lo_x) near.push_back(&*f);
+  std::sort(near.begin(), near.end(), [](const Ode::FloorGeom* a, const Ode::FloorGeom* b) { return a->order < b->order; });
+  for (int i = 0; i < robot_geoms; ++i) {
+    const dReal* a = boxes[i].data();
+    for (const Ode::FloorGeom* f : near) {
+      const dReal* b = f->aabb;
+      if (a[0] > b[1] || a[1] < b[0] || a[2] > b[3] || a[3] < b[2] || a[4] > b[5] || a[5] < b[4]) continue;
+      collide_pair(dSpaceGetGeom(o.robot_space, i), f->geom);
+    }
+  }
 }
 
 void Simulation::build_floor() {
@@ -241,24 +365,15 @@ void Simulation::place(const Angles& pose) {
 }
 
 void Simulation::set_motor(int joint, double velocity, double max_force) {
-  dJointID j = ode_->hinges.at(joint);
-  dJointSetHingeParam(j, dParamVel, velocity);
-  dJointSetHingeParam(j, dParamFMax, max_force * options_.motor_scale);
+  dJointSetHingeParam(ode_->hinges.at(joint), dParamVel, velocity);
+  motor_max_[joint] = max_force;
 }
 
 long Simulation::solver_messages() const { return ode_messages - messages_at_start_; }
 
 double Simulation::time() const { return options_.start_time + steps_ * options_.physics_step; }
 
-void Simulation::near_callback(void* data, dxGeom* o1, dxGeom* o2) {
-  static_cast<Simulation*>(data)->collide_pair(o1, o2);
-}
-
 void Simulation::collide_pair(dxGeom* o1, dxGeom* o2) {
-  if (dGeomIsSpace(o1) || dGeomIsSpace(o2)) {
-    dSpaceCollide2(o1, o2, this, &Simulation::near_callback);
-    return;
-  }
   const GeomTag* tag = static_cast<const GeomTag*>(dGeomGetData(o1));
   if (!tag) tag = static_cast<const GeomTag*>(dGeomGetData(o2));
   const ContactModel& c = model_.contact;
@@ -266,7 +381,14 @@ void Simulation::collide_pair(dxGeom* o1, dxGeom* o2) {
   const int n = dCollide(o1, o2, c.max_points, &contact[0].geom, sizeof(dContact));
   if (n == 0) return;
   Ode& o = *ode_;
-  for (int i = 0; i < n; ++i) {
+  const bool sole = c.paw_contact == PawContact::Sole && c.friction > 0 && tag && tag->link == 2;
+  for (int i = 0; i < n && sole; ++i) {
+    dContactGeom g = contact[i].geom;
+    if (dGeomGetData(o1) != tag)  // ODE's normal points into o1
+      for (int k = 0; k < 3; ++k) g.normal[k] = -g.normal[k];
+    o.paw_points[tag->leg].push_back(g);
+  }
+  for (int i = 0; i < n && !sole; ++i) {
     dSurfaceParameters& s = contact[i].surface;
     s.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
     s.mu = c.friction;
@@ -283,22 +405,138 @@ void Simulation::collide_pair(dxGeom* o1, dxGeom* o2) {
     bumpers_[tag->leg] = true;
 }
 
+void Simulation::add_sole_contacts() {
+  Ode& o = *ode_;
+  const ContactModel& c = model_.contact;
+  auto add = [&](const dContact& contact, dBodyID paw) {
+    dJointAttach(dJointCreateContact(o.world, o.contacts, &contact), paw, nullptr);
+  };
+  for (int leg = 0; leg < kLegs; ++leg) {
+    std::vector<dContactGeom>& found = o.paw_points[leg];
+    if (found.empty()) continue;
+    dBodyID paw = o.links[leg][2];
+    std::vector<ContactPoint> points;
+    for (const dContactGeom& g : found)
+      points.push_back({{g.pos[0], g.pos[1], g.pos[2]}, {g.normal[0], g.normal[1], g.normal[2]}, g.depth});
+    const dReal* R = dBodyGetRotation(paw);  // 3x4 row-major: the paw's x axis is column 0
+    const std::optional<SoleWrench> w = sole_wrench(points, {R[0], R[4], R[8]});
+    std::size_t next_merged = 0;
+    for (std::size_t i = 0; i < found.size(); ++i) {
+      if (w && next_merged < w->merged.size() && w->merged[next_merged] == static_cast<int>(i)) {
+        ++next_merged;
+        continue;
+      }
+      dContact point{};
+      point.geom = found[i];
+      point.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      point.surface.mu = c.friction;
+      point.surface.soft_erp = soft_erp_;
+      point.surface.soft_cfm = soft_cfm_;
+      add(point, paw);
+    }
+    found.clear();
+    if (!w) continue;
+    dContact sole{};
+    for (int k = 0; k < 3; ++k) {
+      sole.geom.pos[k] = w->centre[k];
+      sole.geom.normal[k] = w->normal[k];
+      sole.fdir1[k] = w->axis1[k];
+    }
+    sole.geom.depth = w->depth;
+    dSurfaceParameters& s = sole.surface;
+    s.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM | dContactFDir1 | dContactAxisDep | dContactRolling;
+    s.mu = s.mu2 = c.friction;
+    s.rho = w->half_width1;
+    s.rho2 = w->half_width2;
+    s.rhoN = c.friction * w->mean_radius;  // Coulomb friction at the points' mean distance
+    // n points' springs in parallel: the same ERP, CFM / n.
+    s.soft_erp = soft_erp_;
+    s.soft_cfm = soft_cfm_ / static_cast<double>(w->merged.size());
+    add(sole, paw);
+  }
+}
+
+bool Simulation::solve_motors_speculatively(double h) {
+  Ode& o = *ode_;
+  const auto before = o.save_bodies();
+  // A joint at or past a stop keeps its bound: ODE then applies the motor
+  // as an explicit torque, which must stay finite.
+  std::array<bool, kJoints> free{};
+  std::array<dVector3, kJoints> axis{}, lever{};  // at the step's start, as ODE's Jacobian
+  for (int i = 0; i < kJoints; ++i) {
+    dJointID j = o.hinges[i];
+    const double a = dJointGetHingeAngle(j);
+    const Range r = model_.limit(i / kJointsPerLeg, i % kJointsPerLeg);
+    free[i] = a > r.lo && a < r.hi;
+    dJointSetHingeParam(j, dParamFMax, free[i] ? dInfinity : motor_max_[i] * options_.motor_scale);
+    dJointGetHingeAxis(j, axis[i]);
+    dVector3 anchor;
+    dJointGetHingeAnchor(j, anchor);
+    const dReal* p = dBodyGetPosition(dJointGetBody(j, 0));
+    for (int k = 0; k < 3; ++k) lever[i][k] = anchor[k] - p[k];
+  }
+  dWorldStep(o.world, h);
+  for (int i = 0; i < kJoints; ++i) {
+    if (!free[i]) continue;
+    // The torque about the axis on the child: the motor's alone, once the
+    // hinge's forces at the anchor are taken out.
+    const dJointFeedback& f = o.feedback[i];
+    const dReal* r = lever[i];
+    const double arm[3] = {r[1] * f.f1[2] - r[2] * f.f1[1], r[2] * f.f1[0] - r[0] * f.f1[2],
+                           r[0] * f.f1[1] - r[1] * f.f1[0]};
+    double torque = 0;
+    for (int k = 0; k < 3; ++k) torque += (f.t1[k] - arm[k]) * axis[i][k];
+    if (std::abs(torque) > motor_max_[i] * options_.motor_scale) {
+      o.restore_bodies(before);
+      return false;
+    }
+  }
+  return true;
+}
+
+bool Simulation::advance(double h, double push) {
+  Ode& o = *ode_;
+  const ContactModel& c = model_.contact;
+  // Spring-damper per contact point, as ERP/CFM for this step.
+  soft_erp_ = h * c.stiffness / (h * c.stiffness + c.damping);
+  soft_cfm_ = 1.0 / (h * c.stiffness + c.damping);
+  bumpers_ = {};
+  body_contact_ = false;
+  contact_points_ = 0;
+  collide_floor();
+  add_sole_contacts();
+  if (push != 0) dBodyAddForce(o.body, 0, 0, push / h);
+  const long messages = thread_ode_messages;
+  if (options_.solver == Solver::QuickStep) {
+    for (int i = 0; i < kJoints; ++i)
+      dJointSetHingeParam(o.hinges[i], dParamFMax, motor_max_[i] * options_.motor_scale);
+    dWorldQuickStep(o.world, h);
+  } else if (options_.motor_rows == MotorRows::Boxed || !solve_motors_speculatively(h)) {
+    for (int i = 0; i < kJoints; ++i)
+      dJointSetHingeParam(o.hinges[i], dParamFMax, motor_max_[i] * options_.motor_scale);
+    dWorldStep(o.world, h);
+  }
+  dJointGroupEmpty(o.contacts);
+  return thread_ode_messages == messages;
+}
+
 void Simulation::step() {
   Ode& o = *ode_;
   const double h = options_.physics_step;
   const double t = time();
+  double push = 0;
   for (; next_push_ < options_.pushes.size() && t + h / 2 >= options_.pushes[next_push_].time; ++next_push_)
-    if (options_.pushes[next_push_].time >= 0) dBodyAddForce(o.body, 0, 0, options_.pushes[next_push_].impulse / h);
-  bumpers_ = {};
-  body_contact_ = false;
-  contact_points_ = 0;
-  dSpaceCollide2(reinterpret_cast<dGeomID>(o.robot_space), reinterpret_cast<dGeomID>(o.floor_space), this,
-                 &Simulation::near_callback);
-  if (options_.solver == Solver::Step)
-    dWorldStep(o.world, h);
-  else
-    dWorldQuickStep(o.world, h);
-  dJointGroupEmpty(o.contacts);
+    if (options_.pushes[next_push_].time >= 0) push += options_.pushes[next_push_].impulse;
+  if (options_.split_failed_steps) {
+    const auto before = o.save_bodies();
+    if (!advance(h, push)) {
+      o.restore_bodies(before);
+      advance(h / 2, push);
+      advance(h / 2, 0);
+    }
+  } else {
+    advance(h, push);
+  }
   ++steps_;
   // ODE aborts the process on a non-finite quaternion inside dWorldStep, so
   // a blow-up must be stopped while the state is still finite: a speed far

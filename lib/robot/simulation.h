@@ -45,12 +45,37 @@ enum class Solver { Step, QuickStep };
 // "step" or "quick"; throws std::invalid_argument otherwise.
 Solver solver_by_name(const std::string& name);
 
+// How dWorldStep meets the motors' torque limit. Speculative: each step is
+// solved with the motor rows of the joints inside their stops unbounded, and
+// solved again with the limits only when a motor needed more than its τmax.
+// The answer is the same (an unbounded solution within the limits solves the
+// bounded problem too; the solution is unique), but ODE factors unbounded
+// rows in one go instead of adding them one by one: 1.27x cheaper, and the
+// undisturbed teacher never needs the second solve. Boxed: the limits always.
+enum class MotorRows { Boxed, Speculative };
+// "boxed" or "speculative"; throws std::invalid_argument otherwise.
+MotorRows motor_rows_by_name(const std::string& name);
+
 struct SimulationOptions {
-  // s, one solver step. The default is the longest step measured whose
-  // physics holds on every disturbance of the robustness table: from 10 ms on
-  // ODE diverges on rough floors (README, "Simulation speed").
-  double physics_step = 0.005;
+  // s, one solver step. 10 ms with the sole contact and split_failed_steps
+  // holds on every disturbance of the robustness table; with the corners, 10
+  // ms diverges on rough floors and 5 ms is the longest that holds (README,
+  // "Simulation speed").
+  double physics_step = 0.01;
   Solver solver = Solver::Step;
+  MotorRows motor_rows = MotorRows::Speculative;  // dWorldStep only
+  // A step in which ODE's LCP solver reports a failure ("LCP internal error")
+  // is done again as two half steps. Why: at 10 ms such a step can leave a
+  // paw spinning at over 1000 rad/s (a rough-floor walk diverged that way).
+  bool split_failed_steps = true;
+  // ODE's dParamFudgeFactor: the share of τmax that ODE applies, as an
+  // explicit torque for a whole step, to a joint resting on a stop whose
+  // motor drives away from it. ODE's 1 kicks a swinging paw (0.3 g·m² about
+  // its ankle) with 30 N·m: over 1000 rad/s at 10 ms (a walk with command
+  // noise diverged so, its rear ankle on the -60° stop). 0: the stop's own
+  // correction lets the joint go and the motor row takes over the next step,
+  // as the motor law asks for only a small torque there.
+  double stop_fudge_factor = 0;
   int quick_step_iterations = 20;
   double start_time = 0;         // s, the clock at construction
   double start_clearance = 0.002;  // m, lowest paw point above the floor at start
@@ -92,7 +117,8 @@ class Simulation {
   // Motor command of joint i for the next steps: target velocity (rad/s) and
   // maximum force (N·m, before motor_scale).
   void set_motor(int joint, double velocity, double max_force);
-  // One physics step: push (if due), collision, dWorldStep. Throws
+  // One physics step: push (if due), collision, dWorldStep (see motor_rows
+  // and split_failed_steps). Throws
   // SimulationError, naming the time and step, when the state is not finite
   // or has diverged afterwards.
   void step();
@@ -119,9 +145,17 @@ class Simulation {
 
  private:
   struct Ode;
-  static void near_callback(void* data, dxGeom* o1, dxGeom* o2);
   void collide_pair(dxGeom* o1, dxGeom* o2);
+  // One solver step of h with push impulse (N·s along +z) on the body;
+  // false when ODE's LCP solver reported a failure in it.
+  bool advance(double h, double push);
+  void add_sole_contacts();
+  // dWorldStep with unbounded motor rows; false (state restored) when a
+  // motor needed more than its limit.
+  bool solve_motors_speculatively(double h);
   void build_floor();
+  void index_floor();
+  void collide_floor();
   void place(const Angles& pose);
 
   RobotModel model_;
@@ -132,7 +166,8 @@ class Simulation {
   Bumpers bumpers_{};
   bool body_contact_ = false;
   int contact_points_ = 0;
-  double soft_erp_ = 0, soft_cfm_ = 0;
+  double soft_erp_ = 0, soft_cfm_ = 0;  // for the solver step being made
+  std::array<double, kJoints> motor_max_{};  // N·m, set_motor's, before motor_scale
   long messages_at_start_ = 0;
 };
 

@@ -34,6 +34,8 @@ TEST(OdeTeacherOptions, BadOptionsExitOneWithOneLine) {
   expect_rejected("--y0 -40", "out of reach");
   expect_rejected("--gait gallop", "unknown gait");
   expect_rejected("--ik newton", "unknown IK method");
+  expect_rejected("--paw-contact points", "unknown paw contact");
+  expect_rejected("--motor-rows free", "unknown motor rows");
   expect_rejected("--phases 0,0.5,0.5", "--phases");
   expect_rejected("--phases 0,x,0.5,0", "--phases");
   expect_rejected("--split 20", "--split");

@@ -34,7 +34,10 @@ RunOptions pushed_walk(const Teacher& teacher, long steps, double push) {
 TEST(Imu, RatesIntegrateToTheAngles) {
   const RobotModel m;
   Teacher teacher(m, TeacherOptions{});
-  const RunOptions o = pushed_walk(teacher, 40, 0.5);
+  RunOptions o = pushed_walk(teacher, 40, 0.5);
+  // The trapezoid rule's error grows with h²: 2 mrad holds at 5 ms (at the
+  // default 10 ms the push's step alone makes 3.3 mrad).
+  o.simulation.physics_step = 0.005;
   ImuLog log;
   run_walk(m, o, teacher, &log);
   const double h = o.simulation.physics_step;
