@@ -28,8 +28,10 @@ function(add_suite dir label)
   add_executable(${dir}_tests ${sources})
   target_link_libraries(${dir}_tests PRIVATE test_support ${SUITE_LIBS} GTest::gtest_main)
   # GoogleTest's header is a second of every test file's compile time (two
-  # under the sanitizers): parsed once per suite instead.
+  # under the sanitizers): parsed once per suite, and the suite's files
+  # compiled 8 to a unit (their helpers' names must differ across files).
   target_precompile_headers(${dir}_tests PRIVATE <gtest/gtest.h> <string> <vector>)
+  set_target_properties(${dir}_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   foreach(tool ${SUITE_TOOLS})
     if(TARGET ${tool})
       add_dependencies(${dir}_tests ${tool})

@@ -9,7 +9,7 @@
 namespace robot {
 
 namespace {
-constexpr double kPi = boost::math::constants::pi<double>();
+constexpr double kHalfTurn = boost::math::constants::pi<double>();  // rad
 }
 
 WalkMetrics::WalkMetrics(double fall_angle_deg) : fall_angle_(rad(fall_angle_deg)) {}
@@ -24,8 +24,8 @@ void WalkMetrics::physics_step(const Simulation& sim, const Angles& targets) {
   }
   if (!started_) return;
   double dyaw = a.yaw - last_yaw_;
-  if (dyaw > kPi) dyaw -= 2 * kPi;
-  if (dyaw < -kPi) dyaw += 2 * kPi;
+  if (dyaw > kHalfTurn) dyaw -= 2 * kHalfTurn;
+  if (dyaw < -kHalfTurn) dyaw += 2 * kHalfTurn;
   unwrapped_yaw_ += dyaw;
   last_yaw_ = a.yaw;
   const Angles measured = sim.joint_angles();

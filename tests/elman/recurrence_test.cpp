@@ -22,7 +22,7 @@ namespace {
 
 using namespace elman;
 
-PatternData random_patterns(int count, int inputs, int outputs, long seed) {
+PatternData random_recurrence_patterns(int count, int inputs, int outputs, long seed) {
   return elman_tests::random_patterns(count, inputs, outputs, seed, -1.0f);
 }
 
@@ -53,11 +53,11 @@ bool same_values(const std::vector<float>& a, const std::vector<float>& b) {
   return true;
 }
 
-void expect_same(const Shape& shape, const std::string& function, const std::vector<float>& params, int patterns,
+void expect_same_run(const Shape& shape, const std::string& function, const std::vector<float>& params, int patterns,
                  float self_weight = 0.3f, bool diverges = false) {
   NetState state;
   ElmanNetwork net = elman_net(shape, self_weight, 21, state);
-  PatternData data = random_patterns(patterns, shape.inputs, shape.outputs, 13);
+  PatternData data = random_recurrence_patterns(patterns, shape.inputs, shape.outputs, 13);
   ElmanNetwork ref_net = net;
   NetState ref_state = state;
   Trainer batch(LearnSpec::from_snns(function, params));
@@ -80,31 +80,31 @@ void expect_same(const Shape& shape, const std::string& function, const std::vec
   }
 }
 
-const std::vector<float> kRprop = {0.01f, 1.0f, 0.0f, 0.0f};
+const std::vector<float> kRecurrenceRprop = {0.01f, 1.0f, 0.0f, 0.0f};
 
-TEST(Recurrence, PaperShapeThreaded) { expect_same({16, 10, 12}, "JE_Rprop", kRprop, 700); }
-TEST(Recurrence, PaperShapeOneThread) { expect_same({16, 10, 12}, "JE_Rprop", kRprop, 100); }
-TEST(Recurrence, ZeroSelfWeights) { expect_same({16, 10, 12}, "JE_Rprop", kRprop, 300, 0.0f); }
-TEST(Recurrence, LogisticOutputs) { expect_same({5, 7, 3, "Act_Logistic"}, "JE_Rprop", kRprop, 500); }
-TEST(Recurrence, MoreThanSixteenInputs) { expect_same({21, 6, 2}, "JE_Rprop", kRprop, 400); }
-TEST(Recurrence, FifteenHiddenUnits) { expect_same({4, 15, 16}, "JE_Rprop", kRprop, 400); }
-TEST(Recurrence, SixteenHiddenUnitsFallBack) { expect_same({4, 16, 3}, "JE_Rprop", kRprop, 400); }
+TEST(Recurrence, PaperShapeThreaded) { expect_same_run({16, 10, 12}, "JE_Rprop", kRecurrenceRprop, 700); }
+TEST(Recurrence, PaperShapeOneThread) { expect_same_run({16, 10, 12}, "JE_Rprop", kRecurrenceRprop, 100); }
+TEST(Recurrence, ZeroSelfWeights) { expect_same_run({16, 10, 12}, "JE_Rprop", kRecurrenceRprop, 300, 0.0f); }
+TEST(Recurrence, LogisticOutputs) { expect_same_run({5, 7, 3, "Act_Logistic"}, "JE_Rprop", kRecurrenceRprop, 500); }
+TEST(Recurrence, MoreThanSixteenInputs) { expect_same_run({21, 6, 2}, "JE_Rprop", kRecurrenceRprop, 400); }
+TEST(Recurrence, FifteenHiddenUnits) { expect_same_run({4, 15, 16}, "JE_Rprop", kRecurrenceRprop, 400); }
+TEST(Recurrence, SixteenHiddenUnitsFallBack) { expect_same_run({4, 16, 3}, "JE_Rprop", kRecurrenceRprop, 400); }
 TEST(Recurrence, QuickpropWithTolerance) {
-  expect_same({6, 8, 4}, "JE_Quickprop", {0.002f, 1.75f, 0.0001f, 0.1f, 1.0f}, 600);
+  expect_same_run({6, 8, 4}, "JE_Quickprop", {0.002f, 1.75f, 0.0001f, 0.1f, 1.0f}, 600);
 }
 // Quickprop with too large a step: weights and sums overflow to inf and NaN,
 // which must go through the kernel (tanh of NaN included) as through SNNS.
 TEST(Recurrence, DivergingQuickprop) {
-  expect_same({6, 8, 4}, "JE_Quickprop", {0.05f, 1.75f, 0.0001f, 0.1f, 1.0f}, 600, 0.3f, true);
+  expect_same_run({6, 8, 4}, "JE_Quickprop", {0.05f, 1.75f, 0.0001f, 0.1f, 1.0f}, 600, 0.3f, true);
 }
-TEST(Recurrence, RpropWithWeightDecay) { expect_same({6, 8, 4}, "JE_Rprop", {0.05f, 10.0f, 3.0f, 1.0f}, 600); }
+TEST(Recurrence, RpropWithWeightDecay) { expect_same_run({6, 8, 4}, "JE_Rprop", {0.05f, 10.0f, 3.0f, 1.0f}, 600); }
 
 // Fast mode: the first cycle (same weights) agrees to 1e-4, the error
 // after 40 cycles to 1%.
 void expect_fast_close(const Shape& shape, const std::string& function, const std::vector<float>& params) {
   NetState state;
   ElmanNetwork net = elman_net(shape, 0.0f, 9, state);
-  PatternData data = random_patterns(900, shape.inputs, shape.outputs, 17);
+  PatternData data = random_recurrence_patterns(900, shape.inputs, shape.outputs, 17);
   ElmanNetwork fast_net = net;
   NetState fast_state = state;
   auto spec = LearnSpec::from_snns(function, params);
@@ -123,8 +123,8 @@ void expect_fast_close(const Shape& shape, const std::string& function, const st
   EXPECT_NEAR(f, e, 0.01 * e);
 }
 
-TEST(Recurrence, FastWithOutputStep) { expect_fast_close({16, 10, 12}, "JE_Rprop", kRprop); }
-TEST(Recurrence, FastLogisticOutputs) { expect_fast_close({5, 7, 3, "Act_Logistic"}, "JE_Rprop", kRprop); }
+TEST(Recurrence, FastWithOutputStep) { expect_fast_close({16, 10, 12}, "JE_Rprop", kRecurrenceRprop); }
+TEST(Recurrence, FastLogisticOutputs) { expect_fast_close({5, 7, 3, "Act_Logistic"}, "JE_Rprop", kRecurrenceRprop); }
 TEST(Recurrence, FastQuickprop) { expect_fast_close({6, 8, 4}, "JE_Quickprop", {0.0005f, 1.5f, 0.0001f, 0.0f, 1.0f}); }
 
 TEST(Recurrence, FastTanhWithinOneMillionth) {
@@ -159,7 +159,7 @@ struct Gradient {
 Gradient one_cycle(bool fast, bool portable, int patterns) {
   NetState state;
   const ElmanNetwork net = elman_net({16, 10, 12}, 0.3f, 4, state);
-  const PatternData data = random_patterns(patterns, 16, 12, 6);
+  const PatternData data = random_recurrence_patterns(patterns, 16, 12, 6);
   BatchGradient engine(fast, portable);
   std::vector<float> g(static_cast<size_t>(net.parameter_count()), 0.0f);
   const float sse = engine.run(net, state, data, false, -1.0f, g);

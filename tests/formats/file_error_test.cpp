@@ -96,7 +96,7 @@ const int kRowLine = 20;
 const char* kDash = "----|----------|----------|-----|------|----|----------|----------|----------|-------\n";
 const std::string kGoodRow = "  1 |  | a | 1 | 0 | i | 1,1,0 |||";
 
-std::string connections(const std::string& rows) {
+std::string net_with_links(const std::string& rows) {
   return net(kGoodRow, kDash + std::string("\nconnection definition section :\n\ntarget | site | source:weight\n") +
                            "-------|------|--------\n" + rows + "\n-------|------|--------\n");
 }
@@ -113,14 +113,14 @@ TEST(NetworkFileError, PointsAtAWordThatIsWrong) {
 }
 
 TEST(NetworkFileError, PointsAtAnUnknownSource) {
-  FileError e = net_error(connections("     1 |      | 1: 0.5, 7: 0.5"));
+  FileError e = net_error(net_with_links("     1 |      | 1: 0.5, 7: 0.5"));
   EXPECT_EQ(e.line(), kLinkLine);
   EXPECT_EQ(e.column(), 25);
   EXPECT_EQ(caret_line(e), std::string(24, ' ') + "^");
 }
 
 TEST(NetworkFileError, PointsInsideAWordWhereTheReaderStopped) {
-  FileError e = net_error(connections("     1 |      | 1:x"));
+  FileError e = net_error(net_with_links("     1 |      | 1:x"));
   EXPECT_EQ(e.line(), kLinkLine);
   EXPECT_EQ(e.column(), 19);
   EXPECT_EQ(std::string(e.what()), "t.net:27: Syntax error: expected a link \"source:weight\" (near \"1:x\")");

@@ -13,7 +13,7 @@ namespace {
 using snns::FileError;
 using snns::NetworkFile;
 
-const char* kDate = "Thu Jan  1 00:00:00 1970";
+const char* kNetDate = "Thu Jan  1 00:00:00 1970";
 
 std::string header(const std::string& learn = "Std_Backpropagation", const std::string& version = "V1.4-3D") {
   return "SNNS network definition file " + version +
@@ -34,17 +34,17 @@ std::string units3(const std::string& bias3 = "0.5") {
          "  3 |          | c        |  0.00000 | " + bias3 + " | o  | 1,2,0    |||\n" + kUnitDash;
 }
 
-std::string connections(const std::string& rows) {
+std::string connection_section(const std::string& rows) {
   return "\n\nconnection definition section :\n\ntarget | site | source:weight\n-------|------|--------\n" + rows +
          "-------|------|--------\n";
 }
 
 std::string simple(const std::string& links = "     3 |      | 1: 0.5, 2: 0.25\n") {
-  return header() + units3() + connections(links);
+  return header() + units3() + connection_section(links);
 }
 
-NetworkFile read(const std::string& text) { return snns::read_network_file(text, "t.net"); }
-std::string resave(const std::string& text) { return snns::write_network_file(read(text), kDate); }
+NetworkFile read_net(const std::string& text) { return snns::read_network_file(text, "t.net"); }
+std::string resave_net(const std::string& text) { return snns::write_network_file(read_net(text), kNetDate); }
 
 // Line `n` (1-based) of `text`.
 std::string line(const std::string& text, int n) {
@@ -55,9 +55,9 @@ std::string line(const std::string& text, int n) {
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-FileError error_of(const std::string& text) {
+FileError net_file_error(const std::string& text) {
   try {
-    read(text);
+    read_net(text);
   } catch (const FileError& e) {
     return e;
   }
@@ -66,7 +66,7 @@ FileError error_of(const std::string& text) {
 }
 
 TEST(NetworkFile, ReadsUnitsInOrderWithResolvedFunctions) {
-  NetworkFile net = read(simple());
+  NetworkFile net = read_net(simple());
   ASSERT_EQ(net.units.size(), 3u);
   EXPECT_EQ(*net.name, "t");
   EXPECT_EQ(net.units[0].name, "a");
@@ -80,37 +80,37 @@ TEST(NetworkFile, ReadsUnitsInOrderWithResolvedFunctions) {
 }
 
 TEST(NetworkFile, LoadingReversesLinkLists) {
-  NetworkFile net = read(simple());
+  NetworkFile net = read_net(simple());
   ASSERT_EQ(net.units[2].links.size(), 2u);
   EXPECT_EQ(net.units[2].links[0].source, 2);  // memory order: last in file first
   EXPECT_EQ(net.units[2].links[1].source, 1);
-  std::string once = resave(simple());
+  std::string once = resave_net(simple());
   EXPECT_TRUE(contains(once, "     3 |      | 2: 0.25000, 1: 0.50000\n")) << once;
   // Load->save->load->save gives the first file's order back.
-  std::string twice = resave(once);
+  std::string twice = resave_net(once);
   EXPECT_TRUE(contains(twice, "     3 |      | 1: 0.50000, 2: 0.25000\n")) << twice;
 }
 
 TEST(NetworkFile, KeepOrderIsTheIdentityOnItsOwnOutput) {
-  NetworkFile net = read(simple());
+  NetworkFile net = read_net(simple());
   snns::reverse_list_order(net);
-  std::string out = snns::write_network_file(net, kDate);
+  std::string out = snns::write_network_file(net, kNetDate);
   EXPECT_TRUE(contains(out, "1: 0.50000, 2: 0.25000")) << out;
-  NetworkFile again = read(out);
+  NetworkFile again = read_net(out);
   snns::reverse_list_order(again);
-  EXPECT_EQ(snns::write_network_file(again, kDate), out);
+  EXPECT_EQ(snns::write_network_file(again, kNetDate), out);
 }
 
 TEST(NetworkFile, MergesRowsOfTheSameTarget) {
-  NetworkFile net = read(simple("     3 |      | 1: 0.5\n     3 |      | 2: 0.25\n"));
+  NetworkFile net = read_net(simple("     3 |      | 1: 0.5\n     3 |      | 2: 0.25\n"));
   ASSERT_EQ(net.units[2].links.size(), 2u);
   EXPECT_EQ(net.units[2].links[0].source, 2);
 }
 
 TEST(NetworkFile, WritesTheFullLayout) {
-  std::string out = resave(simple());
+  std::string out = resave_net(simple());
   EXPECT_EQ(line(out, 1), "SNNS network definition file V1.4-3D");
-  EXPECT_EQ(line(out, 2), std::string("generated at ") + kDate);
+  EXPECT_EQ(line(out, 2), std::string("generated at ") + kNetDate);
   EXPECT_EQ(line(out, 3), "");
   EXPECT_EQ(line(out, 4), "network name : t");
   EXPECT_EQ(line(out, 6), "no. of units : 3");
@@ -127,25 +127,25 @@ TEST(NetworkFile, WritesTheFullLayout) {
 }
 
 TEST(NetworkFile, FloatsRoundThroughFloat32) {
-  std::string out = resave(simple("     3 |      | 1: 2.000005, 2: 0.25\n"));
+  std::string out = resave_net(simple("     3 |      | 1: 2.000005, 2: 0.25\n"));
   EXPECT_TRUE(contains(out, "1: 2.00001")) << out;  // the double would print 2.00000
 }
 
 TEST(NetworkFile, FixedFormatOverflowsInsteadOfTruncating) {
-  std::string out = resave(header() + units3("1234.5") + connections("     3 |      | 1:-11\n"));
+  std::string out = resave_net(header() + units3("1234.5") + connection_section("     3 |      | 1:-11\n"));
   EXPECT_TRUE(contains(out, "| 1234.50000 | o  |")) << out;
   EXPECT_TRUE(contains(out, " 1:-11.00000\n")) << out;
 }
 
 TEST(NetworkFile, ScanfNumberSyntax) {
-  NetworkFile net = read(header() + units3("0x1p1") + connections("     3 |      | 1:inf, 2:+1.5\n"));
+  NetworkFile net = read_net(header() + units3("0x1p1") + connection_section("     3 |      | 1:inf, 2:+1.5\n"));
   EXPECT_FLOAT_EQ(net.units[2].bias, 2.0f);
   EXPECT_TRUE(std::isinf(net.units[2].links[1].weight));
   EXPECT_FLOAT_EQ(net.units[2].links[0].weight, 1.5f);
-  std::string out = snns::write_network_file(net, kDate);
+  std::string out = snns::write_network_file(net, kNetDate);
   EXPECT_TRUE(contains(out, "1:     inf")) << out;
   // A prefix that is no complete number is refused, as by glibc's scanf.
-  EXPECT_EQ(error_of(header() + units3("1e") + connections("     3 |      | 1: 1\n")).message().rfind("Syntax error", 0), 0u);
+  EXPECT_EQ(net_file_error(header() + units3("1e") + connection_section("     3 |      | 1: 1\n")).message().rfind("Syntax error", 0), 0u);
 }
 
 TEST(NetworkFile, LinksWrapAfterMPerLine) {
@@ -156,7 +156,7 @@ TEST(NetworkFile, LinksWrapAfterMPerLine) {
   text += kUnitDash;
   std::string row = "    12 |      | ";
   for (int i = 11; i >= 1; --i) row += std::to_string(i) + ":1" + (i > 1 ? ", " : "\n");
-  std::string out = resave(text + connections(row));
+  std::string out = resave_net(text + connection_section(row));
   EXPECT_TRUE(contains(out, "    12 |      |  1: 1.00000,  2: 1.00000,  3: 1.00000,  4: 1.00000,  5: 1.00000,  6: 1.00000,"
                             "  7: 1.00000,  8: 1.00000,  9: 1.00000,\n" + std::string(15, ' ') + " 10: 1.00000, 11: 1.00000\n"))
       << out;
@@ -172,7 +172,7 @@ TEST(NetworkFile, WidthsComeFromGlobalMaxima) {
                      "LongeroutType | Act_Logistic | Out_Identity |\n---|---|---|---\n" +
                      kUnitHead + "  1 |  | in_1 | 1 | 0 | i | 3,5,0 |||\n  2 |  | h | 0 | 0 | sh | -3,5,0 | Act_TanH ||\n" +
                      kUnitDash;
-  std::string out = resave(text);
+  std::string out = resave_net(text);
   EXPECT_TRUE(contains(out, " site name | site function\n-----------|------------------\n inhibit   | Site_Pi\n"
                             " excite    | Site_WeightedSum\n")) << out;
   // Wa comes from the units' own act funcs (Act_TanH: 8), not from the type.
@@ -190,7 +190,7 @@ TEST(NetworkFile, TypeSectionWidthsComeFromUnitsNotTypes) {
                      "\n\ntype definition section :\n\nname | act func | out func |sites\n---|---|---|---\n"
                      "tB | Act_LogisticTbl | Out_Threshold05 |\n---|---|---|---\n" +
                      kUnitHead + "  1 |  | a | 1 | 0 | i | 1,1,0 |||\n" + kUnitDash;
-  std::string out = resave(text);
+  std::string out = resave_net(text);
   EXPECT_TRUE(contains(out, "tB   | Act_LogisticTbl | Out_Threshold05 |\n")) << out;
 }
 
@@ -202,38 +202,38 @@ TEST(NetworkFile, TypedUnitsAndSites) {
                      "tA | Act_Identity | Out_Identity | s_one, s_two\n---|---|---|---\n" +
                      kUnitHead + "  1 |  | a | 1 | 0 | i | 1,1,0 |||\n  2 | tA | t | 0 | 0 | h | 2,1,0 |||\n" +
                      "  3 |  | u | 0 | 0 | h | 3,1,0 ||| s_two,\n  s_one\n" + kUnitDash +
-                     connections("     2 | s_one | 1: 0.5\n         s_two | 1: 0.25\n     3 | s_one | 1: 1\n");
-  NetworkFile net = read(text);
+                     connection_section("     2 | s_one | 1: 0.5\n         s_two | 1: 0.25\n     3 | s_one | 1: 1\n");
+  NetworkFile net = read_net(text);
   EXPECT_EQ(net.units[1].type_name, "tA");
   EXPECT_EQ(net.units[1].act_func, "Act_Identity");
   ASSERT_EQ(net.unit_types[0].sites.size(), 2u);
   EXPECT_EQ(net.unit_types[0].sites[0], "s_two");  // memory order
   EXPECT_EQ(snns::unit_site_order(net, net.units[1]), (std::vector<std::string>{"s_one", "s_two"}));
   EXPECT_EQ(net.units[2].sites, (std::vector<std::string>{"s_one", "s_two"}));
-  std::string out = snns::write_network_file(net, kDate);
+  std::string out = snns::write_network_file(net, kNetDate);
   // Typed units: "|||" and no sites; the act func column counts them (12).
   EXPECT_TRUE(contains(out, "  2 | tA       | t        |  0.00000 |  0.00000 | h  | 2,1,0    |||\n")) << out;
   EXPECT_TRUE(contains(out, "tA   | Act_Identity | Out_Identity | s_two,\n" + std::string(37, ' ') + "s_one\n")) << out;
   EXPECT_TRUE(contains(out, "||| s_one,\n")) << out;
   EXPECT_TRUE(contains(out, "     2 | s_one | 1: 0.50000\n         s_two | 1: 0.25000\n")) << out;
-  EXPECT_EQ(resave(resave(out)).substr(40), out.substr(40));  // double round trip
+  EXPECT_EQ(resave_net(resave_net(out)).substr(40), out.substr(40));  // double round trip
 }
 
 TEST(NetworkFile, TacomaExtrasWrittenOnlyForTacomaUnits) {
   std::string text = header() + kUnitHead + "  1 |  | a | 1 | 0 | i | 1,1,0 |||\n  2 |  | b | 0 | 0 | h | 2,1,0 | Act_TACOMA ||\n" +
                      "  3 |  | c | 0 | 0 | o | 3,1,0 |||\n" + kUnitDash +
-                     connections("     2 |      | 1: 0.5 ( 0.5, 0.25)\n     3 |      | 2: 1 (0.5,0.5)\n");
-  NetworkFile net = read(text);
+                     connection_section("     2 |      | 1: 0.5 ( 0.5, 0.25)\n     3 |      | 2: 1 (0.5,0.5)\n");
+  NetworkFile net = read_net(text);
   EXPECT_FLOAT_EQ(net.units[1].links[0].tacoma_a, 0.5f);
   EXPECT_FLOAT_EQ(net.units[1].links[0].tacoma_b, 0.25f);
-  std::string out = snns::write_network_file(net, kDate);
+  std::string out = snns::write_network_file(net, kNetDate);
   EXPECT_TRUE(contains(out, "     2 |      | 1: 0.50000 ( 0.50000, 0.25000) \n")) << out;
   EXPECT_TRUE(contains(out, "     3 |      | 2: 1.00000\n")) << out;
 }
 
 TEST(NetworkFile, SubnetSectionAndPresenceHeuristic) {
   std::string subnets = "\n\nsubnet definition section :\n\nsubnet | unitNo.\n-------|----\n     1 | 1, 3\n-------|----\n";
-  std::string out = resave(simple() + subnets);
+  std::string out = resave_net(simple() + subnets);
   EXPECT_TRUE(contains(out, "\n\nsubnet definition section :\n\nsubnet | unitNo.\n-------|" + std::string(123, '-') +
                             "\n     1 | 1, 3\n-------|" + std::string(123, '-') + "\n")) << out;
   EXPECT_EQ(out.substr(out.size() - 2), "-\n");
@@ -245,19 +245,19 @@ TEST(NetworkFile, SubnetSectionAndPresenceHeuristic) {
       "\n\nunit default section :\n\nact | bias | st | subnet | layer | act func | out func\n---|---|---|---|---|---|---\n"
       " 0 | 0 | h | 2 | 1 | Act_Logistic | Out_Identity\n---|---|---|---|---|---|---\n\n\n";
   text.insert(at, defaults);
-  NetworkFile net = read(text);
+  NetworkFile net = read_net(text);
   EXPECT_EQ(net.units[1].subnet, 1);
-  EXPECT_FALSE(contains(snns::write_network_file(net, kDate), "subnet definition section"));
+  EXPECT_FALSE(contains(snns::write_network_file(net, kNetDate), "subnet definition section"));
 }
 
 TEST(NetworkFile, LayerWrapsAndSixteenBitValues) {
   std::string layers = "\n\nlayer definition section :\n\nlayer | unitNo.\n------|----\n 70000 | 3\n------|----\n";
   std::string text = header() + std::string(kUnitHead) + "  1 |  | a | 1 | 0 | i | 40000,5,0 |||\n  2 |  | b | 0 | 0 | i | 1,1,0 |||\n" +
                      "  3 |  | c | 0 | 0 | o | 1,1,0 |||\n" + kUnitDash + layers;
-  NetworkFile net = read(text);
+  NetworkFile net = read_net(text);
   EXPECT_EQ(net.units[0].x, -25536);
   EXPECT_EQ(net.units[2].layer, 4464);
-  std::string out = snns::write_network_file(net, kDate);
+  std::string out = snns::write_network_file(net, kNetDate);
   EXPECT_TRUE(contains(out, "| -25536,     5,     0 |||")) << out;
   EXPECT_TRUE(contains(out, " 4464 | 3\n")) << out;
 }
@@ -266,18 +266,18 @@ TEST(NetworkFile, TimeDelaySectionForTdnn) {
   std::string td = "\n\ntime delay section :\n\n no. | LLN | LUN | Toff | Soff | Ctype\n-----|-----|-----|------|------|-------\n"
                    "   1 |   1 |   2 |    3 |    4 |     5\n-----|-----|-----|------|------|-------\n";
   std::string text = header("TimeDelayBackprop") + units3() + td;
-  NetworkFile net = read(text);
+  NetworkFile net = read_net(text);
   EXPECT_EQ(net.units[0].time_delay.ctype, 5);
-  std::string out = snns::write_network_file(net, kDate);
+  std::string out = snns::write_network_file(net, kNetDate);
   EXPECT_TRUE(contains(out, "   1 |   1 |   2 |    3 |    4 |     5\n   2 |   0 |   0 |    0 |    0 |     0\n")) << out;
   // Without a TDNN learning function the section is not written.
-  EXPECT_FALSE(contains(resave(header() + units3() + td), "time delay"));
+  EXPECT_FALSE(contains(resave_net(header() + units3() + td), "time delay"));
 }
 
 TEST(NetworkFile, TranslationSectionEndsWithAnEmptyLine) {
   std::string tr = "\n\n3D translation section :\n\n delta x | delta y |    z    \n---------|---------|---------\n"
                    "      -5 |      -1 |       8 \n---------|---------|---------\n";
-  std::string out = resave(simple() + tr);
+  std::string out = resave_net(simple() + tr);
   EXPECT_EQ(out.substr(out.size() - 60), std::string(tr).substr(tr.size() - 59) + "\n");
 }
 
@@ -287,37 +287,37 @@ TEST(NetworkFile, HeaderLinesInAnyOrderAndTitleSpacing) {
                       "networkname : t\ngenerated at whatever\nsource files :\nno. of connections : 2\n"
                       "no. of unit types : 0\nno. of site types : 0\nlearning function : Std_Backpropagation\n";
   std::string reordered = moved + text.substr(header().size());
-  EXPECT_EQ(resave(reordered), resave(text));
+  EXPECT_EQ(resave_net(reordered), resave_net(text));
   // A doubled space matches no title: at section level the reader stops there.
   std::string stopped = simple() + "\n\nlayer  definition section :\n\nthis is ignored\n";
-  EXPECT_EQ(resave(stopped), resave(simple()));
+  EXPECT_EQ(resave_net(stopped), resave_net(simple()));
 }
 
 TEST(NetworkFile, VersionTokenDecidesHeaderLinesAndDimensions) {
   // 2-D files: "x , y" positions, written back with z = 0.
   std::string two_d = header("Std_Backpropagation", "V1.4") + kUnitHead + "  1 |  | a | 1 | 0 | i | 3 , 5 |||\n" + kUnitDash;
-  EXPECT_TRUE(contains(resave(two_d), "| 3,5,0    |||"));
+  EXPECT_TRUE(contains(resave_net(two_d), "| 3,5,0    |||"));
   // Versions other than V1.4 / V2.1 have 8 header lines (no update function).
   std::string old = header("Std_Backpropagation", "V1.3-3D");
   old.erase(old.find("update function"));
-  EXPECT_NO_THROW(read(old + units3()));
-  EXPECT_EQ(error_of(header("Std_Backpropagation", "V3.0-3D") + units3()).message().rfind("Incompatible file format", 0), 0u);
-  EXPECT_EQ(error_of("SNNS network definition file\n").message().rfind("Incompatible file format", 0), 0u);
+  EXPECT_NO_THROW(read_net(old + units3()));
+  EXPECT_EQ(net_file_error(header("Std_Backpropagation", "V3.0-3D") + units3()).message().rfind("Incompatible file format", 0), 0u);
+  EXPECT_EQ(net_file_error("SNNS network definition file\n").message().rfind("Incompatible file format", 0), 0u);
 }
 
 TEST(NetworkFile, PruningHeaderHasElevenLines) {
   std::string text = header("PruningFeedForward") + "pruning function : OptimalBrainDamage\nsubordinate learning function : Rprop\n" + units3();
-  std::string out = resave(text);
+  std::string out = resave_net(text);
   EXPECT_TRUE(contains(out, "pruning function   : OptimalBrainDamage\nsubordinate learning function   : Rprop\n")) << out;
-  EXPECT_EQ(error_of(header("PruningFeedForward") + units3()).line(), 16);
+  EXPECT_EQ(net_file_error(header("PruningFeedForward") + units3()).line(), 16);
 }
 
 TEST(NetworkFile, RowsOver250CharactersCannotBeSaved) {
   std::string name(240, 'a');
   std::string text = header() + kUnitHead + "  1 |  | " + name + " | 1 | 0 | i | 1,1,0 |||\n" + kUnitDash;
-  NetworkFile net = read(text);
+  NetworkFile net = read_net(text);
   try {
-    snns::write_network_file(net, kDate);
+    snns::write_network_file(net, kNetDate);
     FAIL() << "saved";
   } catch (const snns::NetworkSaveError& e) {
     // SNNS would have left the file up to the default section.
@@ -362,7 +362,7 @@ TEST(NetworkFile, RefusesWithSnnsMessages) {
       {"header title between sections", simple() + "\n\nsource files :\n", "Incompatible file format", 0},
   };
   for (const BadCase& c : cases) {
-    FileError e = error_of(c.text);
+    FileError e = net_file_error(c.text);
     EXPECT_EQ(e.message().rfind(c.message, 0), 0u) << c.what << ": " << e.what();
     EXPECT_EQ(std::string(e.what()).rfind("t.net:", 0), 0u) << c.what << ": " << e.what();
     if (c.line) {
@@ -374,15 +374,15 @@ TEST(NetworkFile, RefusesWithSnnsMessages) {
 TEST(NetworkFile, CommentsCrLfAndSplitRows) {
   std::string text = "# top\n" + header() + kUnitHead + "  1 |\n |\n a | 1.0 | 0.0 | i | 1,1,0 |\n||  # trailing\n" +
                      "  2 |  | b | 0 | 0 | i | 2,1,0 |||\n  3 |  | c | 0 | 0.5 | o | 1,2,0 |||\n" + kUnitDash +
-                     connections("     3 |      | 1: 0.5 # trailing\n     3 |      | 2: 0.25\n");
-  NetworkFile net = read(text);
+                     connection_section("     3 |      | 1: 0.5 # trailing\n     3 |      | 2: 0.25\n");
+  NetworkFile net = read_net(text);
   EXPECT_EQ(net.units[0].name, "a");
   // As in SNNS, a comment right before the closing dash line makes the
   // reader take the dash line for a row.
-  EXPECT_EQ(error_of(simple("     3 |      | 1: 0.5 # trailing\n")).message().rfind("Syntax error", 0), 0u);
+  EXPECT_EQ(net_file_error(simple("     3 |      | 1: 0.5 # trailing\n")).message().rfind("Syntax error", 0), 0u);
   std::string crlf;
   for (char c : simple()) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
-  EXPECT_EQ(resave(crlf), resave(simple()));
+  EXPECT_EQ(resave_net(crlf), resave_net(simple()));
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 
 namespace {
 
-const std::string kDate = "Tue Jan  2 03:04:05 2024";
+const std::string kResultDate = "Tue Jan  2 03:04:05 2024";
 
 TEST(ResultFile, WritesTheXorExampleOfSection3_1) {
   snns::ResultFile r;
@@ -21,7 +21,7 @@ TEST(ResultFile, WritesTheXorExampleOfSection3_1) {
               {2, 1, {0, 1}, {1}, {0.88014f}},
               {3, 1, {1, 0}, {1}, {0.91424f}},
               {4, 1, {1, 1}, {0}, {0.10377f}}};
-  EXPECT_EQ(snns::write_result_file(r, kDate),
+  EXPECT_EQ(snns::write_result_file(r, kResultDate),
             "SNNS result file V1.4-3D\n"
             "generated at Tue Jan  2 03:04:05 2024\n\n"
             "No. of patterns     : 4\n"
@@ -44,7 +44,7 @@ std::vector<float> counting(int n) {
 }
 
 std::string body_of(const snns::ResultFile& r) {
-  std::string text = snns::write_result_file(r, kDate);
+  std::string text = snns::write_result_file(r, kResultDate);
   return text.substr(text.find("#"));
 }
 
@@ -92,7 +92,7 @@ TEST(ResultFile, OmitsTheInclusionLinesWhenNotIncluded) {
   r.start_pattern = 2;
   r.end_pattern = 3;
   r.blocks = {{2, 1, {}, {}, {1}}, {3, 1, {}, {}, {0}}};
-  EXPECT_EQ(snns::write_result_file(r, kDate),
+  EXPECT_EQ(snns::write_result_file(r, kResultDate),
             "SNNS result file V1.4-3D\ngenerated at Tue Jan  2 03:04:05 2024\n\n"
             "No. of patterns     : 2\nNo. of input units  : 35\nNo. of output units : 26\n"
             "startpattern        : 2\nendpattern          : 3\n#2.1\n1 \n#3.1\n0 \n");
@@ -105,7 +105,7 @@ TEST(ResultFile, CanAnnounceBlocksItDoesNotContain) {
   r.end_pattern = 4;
   r.include_target = true;
   r.header_block_count = 4;
-  const std::string text = snns::write_result_file(r, kDate);
+  const std::string text = snns::write_result_file(r, kResultDate);
   EXPECT_NE(text.find("No. of patterns     : 4\n"), std::string::npos);
   EXPECT_EQ(text.substr(text.size() - 25), "teaching output included\n");
 }

@@ -17,7 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kDate = "Tue Jan  2 03:04:05 2024";
+const std::string kPatternDate = "Tue Jan  2 03:04:05 2024";
 const std::string kAbsent = "shared_absent";
 
 // Names of the files in shared/<dir> ending in `suffix`, sorted; a single
@@ -44,7 +44,7 @@ std::string test_name(const testing::TestParamInfo<std::string>& info) {
 
 // The text without its second line, after checking that line 2 is the
 // timestamp line.
-std::string without_line2(const std::string& text) {
+std::string pattern_without_line2(const std::string& text) {
   size_t first = text.find('\n');
   if (first == std::string::npos) return text;
   size_t second = text.find('\n', first + 1);
@@ -53,8 +53,8 @@ std::string without_line2(const std::string& text) {
   return text.substr(0, first + 1) + (second == std::string::npos ? "" : text.substr(second + 1));
 }
 
-std::string resave(const std::string& text, const std::string& name) {
-  return snns::write_pattern_file(snns::read_pattern_file(text, name), kDate);
+std::string resave_pattern(const std::string& text, const std::string& name) {
+  return snns::write_pattern_file(snns::read_pattern_file(text, name), kPatternDate);
 }
 
 class PatternCorpus : public testing::TestWithParam<std::string> {};
@@ -63,9 +63,9 @@ TEST_P(PatternCorpus, ResavesLikeSnnsAndIdempotently) {
   REQUIRE_SHARED();
   const std::string path = test_support::shared_path("snns-corpus/" + GetParam());
   const std::string golden = test_support::read_file(test_support::shared_path("golden/resave-pat/" + GetParam()));
-  const std::string once = resave(test_support::read_file(path), path);
-  EXPECT_TRUE(without_line2(once) == without_line2(golden)) << "differs from SNNS's resave of " << path;
-  EXPECT_TRUE(resave(once, "resaved.pat") == once) << "second resave differs for " << path;
+  const std::string once = resave_pattern(test_support::read_file(path), path);
+  EXPECT_TRUE(pattern_without_line2(once) == pattern_without_line2(golden)) << "differs from SNNS's resave of " << path;
+  EXPECT_TRUE(resave_pattern(once, "resaved.pat") == once) << "second resave differs for " << path;
 }
 
 INSTANTIATE_TEST_SUITE_P(Corpus, PatternCorpus, testing::ValuesIn(shared_files("snns-corpus", ".pat")),
@@ -85,7 +85,7 @@ TEST_P(PatternVariant, BehavesAsSnnsDid) {
   const std::string out_path = path + ".out";
   if (fs::exists(out_path)) {
     const std::string expected = test_support::read_file(out_path);
-    EXPECT_TRUE(without_line2(resave(text, path)) == without_line2(expected)) << "differs from " << out_path;
+    EXPECT_TRUE(pattern_without_line2(resave_pattern(text, path)) == pattern_without_line2(expected)) << "differs from " << out_path;
     return;
   }
   try {

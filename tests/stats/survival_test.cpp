@@ -101,7 +101,7 @@ TEST(Fisher, TablesWithoutChoiceHavePOne) {
   EXPECT_EQ(fisher_two_sided(0, 0, 0, 0), 1.0);
 }
 
-long double binomial(int n, int k) {
+long double binomial_coefficient(int n, int k) {
   long double c = 1;
   for (int i = 1; i <= k; ++i) c = c * (n - k + i) / i;
   return c;
@@ -115,9 +115,9 @@ struct BruteForce {
 
 BruteForce brute_force(int a, int na, int b, int nb) {
   const int k = a + b;
-  const long double all = binomial(na + nb, k);
+  const long double all = binomial_coefficient(na + nb, k);
   std::vector<long double> p;
-  for (int x = 0; x <= na; ++x) p.push_back(k - x >= 0 && k - x <= nb ? binomial(na, x) * binomial(nb, k - x) / all : 0);
+  for (int x = 0; x <= na; ++x) p.push_back(k - x >= 0 && k - x <= nb ? binomial_coefficient(na, x) * binomial_coefficient(nb, k - x) / all : 0);
   BruteForce r;
   for (int x = 0; x <= na; ++x) {
     if (x >= a) r.greater += p[x];
