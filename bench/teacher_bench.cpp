@@ -3,7 +3,8 @@
 // split), the one before it (4 corners, boxed motor rows, 5 ms), each change
 // alone, and other configurations, with the gait change (distance against
 // the default) that each costs. Also the IK alone. Survival under the
-// robustness table's disturbances is bench/physics_agreement.sh's part.
+// robustness table's disturbances is bench/physics_agreement.sh's part, the
+// wall time of the whole table bench/robustness_table_time.sh's.
 //   teacher_bench [--seconds S] [--repeat R] [--only TEXT]
 // (--only runs the configurations whose name contains TEXT, and the default
 // first as the reference.)
