@@ -50,8 +50,9 @@ Solver solver_by_name(const std::string& name);
 // solved again with the limits only when a motor needed more than its τmax.
 // The answer is the same (an unbounded solution within the limits solves the
 // bounded problem too; the solution is unique), but ODE factors unbounded
-// rows in one go instead of adding them one by one: 1.27x cheaper, and the
-// undisturbed teacher never needs the second solve. Boxed: the limits always.
+// rows in one go instead of adding them one by one: the teacher walk is 1.32x
+// cheaper with the corners at 5 ms, 1.13x with the sole (teacher_bench), and
+// undisturbed it never needs the second solve. Boxed: the limits always.
 enum class MotorRows { Boxed, Speculative };
 // "boxed" or "speculative"; throws std::invalid_argument otherwise.
 MotorRows motor_rows_by_name(const std::string& name);
