@@ -28,6 +28,13 @@ void count_ode_message(int, const char*, va_list) {
   ++thread_ode_messages;
 }
 
+}  // namespace
+
+// Types of Simulation::Ode's fields: named, so that Ode (a member of an
+// exported class) does not hold types of an anonymous namespace when this
+// file is compiled inside a unity build's unit.
+namespace simulation_detail {
+
 // dInitODE2/dCloseODE once per process, however many Simulations exist.
 class OdeLibrary {
  public:
@@ -62,6 +69,13 @@ struct GeomTag {
   int leg;   // -1 for the body
   int link;  // 0 thigh, 1 shin, 2 paw
 };
+
+}  // namespace simulation_detail
+
+namespace {
+
+using simulation_detail::GeomTag;
+using simulation_detail::OdeLibrary;
 
 constexpr int kMaxContactPoints = 64;
 
