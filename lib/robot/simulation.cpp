@@ -403,11 +403,7 @@ void Simulation::collide_pair(dxGeom* o1, dxGeom* o2) {
     o.paw_points[tag->leg].push_back(g);
   }
   for (int i = 0; i < n && !sole; ++i) {
-    dSurfaceParameters& s = contact[i].surface;
-    s.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-    s.mu = c.friction;
-    s.soft_erp = soft_erp_;
-    s.soft_cfm = soft_cfm_;
+    contact[i].surface = point_surface();
     dJointID j = dJointCreateContact(o.world, o.contacts, &contact[i]);
     dJointAttach(j, dGeomGetBody(o1), dGeomGetBody(o2));
   }
@@ -417,6 +413,20 @@ void Simulation::collide_pair(dxGeom* o1, dxGeom* o2) {
     body_contact_ = true;
   else if (tag->link == 2)
     bumpers_[tag->leg] = true;
+}
+
+dSurfaceParameters Simulation::point_surface() const {
+  dSurfaceParameters s{};
+  s.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+  s.mu = model_.contact.friction;
+  s.soft_erp = soft_erp_;
+  s.soft_cfm = soft_cfm_;
+  return s;
+}
+
+void Simulation::bound_motors() {
+  for (int i = 0; i < kJoints; ++i)
+    dJointSetHingeParam(ode_->hinges[i], dParamFMax, motor_max_[i] * options_.motor_scale);
 }
 
 void Simulation::add_sole_contacts() {
@@ -442,10 +452,7 @@ void Simulation::add_sole_contacts() {
       }
       dContact point{};
       point.geom = found[i];
-      point.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-      point.surface.mu = c.friction;
-      point.surface.soft_erp = soft_erp_;
-      point.surface.soft_cfm = soft_cfm_;
+      point.surface = point_surface();
       add(point, paw);
     }
     found.clear();
@@ -522,12 +529,10 @@ bool Simulation::advance(double h, double push) {
   if (push != 0) dBodyAddForce(o.body, 0, 0, push / h);
   const long messages = thread_ode_messages;
   if (options_.solver == Solver::QuickStep) {
-    for (int i = 0; i < kJoints; ++i)
-      dJointSetHingeParam(o.hinges[i], dParamFMax, motor_max_[i] * options_.motor_scale);
+    bound_motors();
     dWorldQuickStep(o.world, h);
   } else if (options_.motor_rows == MotorRows::Boxed || !solve_motors_speculatively(h)) {
-    for (int i = 0; i < kJoints; ++i)
-      dJointSetHingeParam(o.hinges[i], dParamFMax, motor_max_[i] * options_.motor_scale);
+    bound_motors();
     dWorldStep(o.world, h);
   }
   dJointGroupEmpty(o.contacts);

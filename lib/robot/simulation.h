@@ -17,6 +17,7 @@
 #include "lib/robot/robot_model.h"
 
 struct dxGeom;  // ODE's geom type (dGeomID is dxGeom*)
+struct dSurfaceParameters;
 
 namespace robot {
 
@@ -150,6 +151,11 @@ class Simulation {
   // One solver step of h with push impulse (N·s along +z) on the body;
   // false when ODE's LCP solver reported a failure in it.
   bool advance(double h, double push);
+  // One contact point's surface: Coulomb friction and the spring-damper
+  // of the step being made.
+  dSurfaceParameters point_surface() const;
+  // Every motor's maximum force, τmax × motor_scale.
+  void bound_motors();
   void add_sole_contacts();
   // dWorldStep with unbounded motor rows; false (state restored) when a
   // motor needed more than its limit.
