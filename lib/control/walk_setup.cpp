@@ -95,7 +95,8 @@ void add_walk_options(po::options_description& options) {
     ("gait", po::value<std::string>()->default_value("trot"), "trot, walk, pace, bound or pronk")
     ("phases", po::value<std::string>(), "phase offsets FL,FR,RL,RR (fractions of the period), overrides --gait")
     ("ik", po::value<std::string>()->default_value("powell"), "powell or analytic")
-    ("ik-table", "solve the IK once per gait phase and reuse it (the teacher is periodic)")
+    ("no-ik-table", "solve the teacher's IK every control step instead of once per gait phase (the teacher is "
+                    "periodic; the table is the default)")
     ("no-touchdown", "reflex teacher without touchdown on contact (posture reflex only)")
     ("solver", po::value<std::string>()->default_value("step"), "step (dWorldStep) or quick (dWorldQuickStep)")
     ("paw-contact", po::value<std::string>()->default_value("sole"),
@@ -128,7 +129,7 @@ WalkSetup walk_setup(const po::variables_map& vm) {
   g.phases = robot::gait_phases(vm["gait"].as<std::string>());
   if (vm.count("phases")) g.phases = parse_phases(vm["phases"].as<std::string>());
   setup.teacher.ik.method = robot::ik_method(vm["ik"].as<std::string>());
-  setup.teacher.tabulate = vm.count("ik-table") > 0;
+  setup.teacher.tabulate = vm.count("no-ik-table") == 0;
   setup.reflex.touchdown = vm.count("no-touchdown") == 0;
   if (!(setup.disturbances.push_every >= 0)) throw cli::UsageError("--push-every must not be negative");
   if (!(setup.disturbances.command_noise_deg >= 0)) throw cli::UsageError("--command-noise must not be negative");
@@ -148,7 +149,7 @@ std::string walk_settings_tsv(const po::variables_map& vm) {
   for (const char* name : {"gait", "ik", "solver", "paw-contact", "motor-rows"}) row(name, vm[name].as<std::string>());
   for (const char* name : {"phases", "push"})
     if (vm.count(name)) row(name, vm[name].as<std::string>());
-  row("ik-table", vm.count("ik-table") ? "1" : "0");
+  row("no-ik-table", vm.count("no-ik-table") ? "1" : "0");
   row("no-touchdown", vm.count("no-touchdown") ? "1" : "0");
   row("no-step-split", vm.count("no-step-split") ? "1" : "0");
   for (const NumberOption& o : kNumbers) {

@@ -139,13 +139,17 @@ using namespace robot;
 TEST(Teacher, TableRepeatsThePhaseAndAgreesWithSolvingEveryStep) {
   const RobotModel m;
   TeacherOptions o;
+  o.tabulate = false;
   Teacher solving(m, o);
   o.tabulate = true;
   Teacher table(m, o);
   for (int c = 0; c < 200; ++c) {
     const double t = 0.05 * c;
     const Angles a = solving.targets_at(t), b = table.targets_at(t);
-    for (int i = 0; i < kJoints; ++i) EXPECT_NEAR(deg(a[i]), deg(b[i]), 0.05) << "t = " << t << " joint " << i;
+    // Warm-started from another cycle's answer, Powell lands this close
+    // (teacher.h: 1.2e-5 rad over 300 s; both are up to 6.4e-4 rad from the
+    // closed form).
+    for (int i = 0; i < kJoints; ++i) EXPECT_NEAR(a[i], b[i], 2e-5) << "t = " << t << " joint " << i;
   }
   // 80 control steps per cycle (the start pose is phase 0): after the first
   // cycle no more solves.

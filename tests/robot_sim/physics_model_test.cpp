@@ -37,9 +37,13 @@ TEST(PhysicsModel, SpeculativeMotorRowsSolveAsTheBoxedOnes) {
   SimulationOptions weak;
   weak.motor_scale = 0.15;
   const WalkSummary c = walk(m, 200, boxed), d = walk(m, 200, weak);
+  // They fall: the same fall at the same step (the tumble after it
+  // multiplies the rounding, so its largest roll is no measure).
   EXPECT_NE(c.distance, a.distance);
   EXPECT_NEAR(c.distance, d.distance, 1e-6);
-  EXPECT_NEAR(c.max_roll, d.max_roll, 1e-4);
+  ASSERT_TRUE(c.fell);
+  EXPECT_TRUE(d.fell);
+  EXPECT_EQ(c.fall_time, d.fall_time);
 }
 
 TEST(PhysicsModel, TheSoleWalksAsTheCorners) {
