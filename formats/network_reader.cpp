@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <optional>
 
+#include "formats/char_class.h"
 #include "formats/error.h"
 #include "formats/network_assembly.h"
 #include "formats/network_file.h"
@@ -15,9 +16,6 @@
 namespace snns {
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; }
-bool is_alpha(char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 // SNNS's section titles, in the order its matcher tries them.
 enum class Title {

@@ -8,6 +8,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "formats/char_class.h"
 #include "formats/error.h"
 #include "formats/number_text.h"
 
@@ -74,7 +75,6 @@ constexpr Keyword kKeywords[] = {
 
 constexpr char kEndOfText = '\x1a';
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_blank(char c) { return c == ' ' || c == '\t'; }
 // `free` in the scanner: anything up to the end of the line.
 bool is_free(char c) { return c != '\r' && c != '\n' && c != kEndOfText; }
@@ -125,7 +125,8 @@ class Scanner {
 
   char at(size_t i) const { return i < text_.size() ? text_[i] : '\0'; }
 
-  size_t run(size_t from, bool (*pred)(char)) const {
+  template <class Predicate>
+  size_t run(size_t from, Predicate pred) const {
     size_t i = from;
     while (i < text_.size() && pred(text_[i])) ++i;
     return i - from;

@@ -4,15 +4,11 @@
 #include <cstdint>
 #include <cstdlib>
 
+#include "formats/char_class.h"
+
 namespace snns {
 namespace {
 
-// The C locale's character classes, as SNNS's loader uses them.
-bool is_space(int c) { return c == ' ' || c == '\t' || c == '\n' || c == '\v' || c == '\f' || c == '\r'; }
-bool is_alpha(int c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z'); }
-bool is_digit(int c) { return c >= '0' && c <= '9'; }
-bool is_graph(int c) { return c > 0x20 && c < 0x7f; }
-bool is_xdigit(int c) { return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); }
 int lower(int c) { return (c >= 'A' && c <= 'Z') ? c - 'A' + 'a' : c; }
 bool is_symbol_char(int c) { return is_graph(c) && c != ',' && c != '|'; }
 
