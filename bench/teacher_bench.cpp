@@ -1,10 +1,11 @@
 // Real-time factor of the teacher walk (1 s settle + 300 s gait by default)
-// for the default (sole contact, speculative motor rows, 10 ms, step split,
-// the Powell table), the one before it (4 corners, boxed motor rows, 5 ms,
-// Powell every step), each change alone, and other configurations, with the
-// gait change (distance against the default) that each costs. Also the IK alone. Survival under the
-// robustness table's disturbances is bench/physics_agreement.sh's part, the
-// wall time of the whole table bench/robustness_table_time.sh's.
+// for the default (sole contact, speculative motor rows, 12.5 ms, step
+// split, the Powell table), the one before it (4 corners, boxed motor rows,
+// 5 ms, Powell every step), each change alone, and other configurations,
+// with the gait change (distance against the default) that each costs. Also
+// the IK alone. Survival under the robustness table's disturbances is
+// bench/physics_agreement.sh's part, the wall time of the whole table
+// bench/robustness_table_time.sh's.
 //   teacher_bench [--seconds S] [--repeat R] [--only TEXT]
 // (--only runs the configurations whose name contains TEXT, and the default
 // first as the reference.)
@@ -89,20 +90,20 @@ int main(int argc, char** argv) {
   constexpr MotorRows Spec = MotorRows::Speculative, Box = MotorRows::Boxed;
   constexpr IkMethod P = IkMethod::Powell, A = IkMethod::Analytic;
   const std::vector<Config> configs = {
-      {"default (sole, speculative motors, 10 ms, Powell table)", S, 4, Spec, P, 0.010, true},
+      {"default (sole, speculative motors, 12.5 ms, Powell table)", S, 4, Spec, P, 0.0125, true},
       {"before (4 corners, boxed motors, 5 ms, Powell every step)", C, 4, Box, P, 0.005, false},
       {"sole alone (boxed motors, 5 ms)", S, 4, Box, P, 0.005, false},
       {"speculative motors alone (4 corners, 5 ms)", C, 4, Spec, P, 0.005, false},
       {"10 ms alone (4 corners, boxed motors)", C, 4, Box, P, 0.010, false},
       {"Powell table alone (4 corners, boxed motors, 5 ms)", C, 4, Box, P, 0.005, true},
-      {"default, Powell every step (--no-ik-table)", S, 4, Spec, P, 0.010, false},
-      {"default, analytic IK", S, 4, Spec, A, 0.010, false},
+      {"default at 10 ms", S, 4, Spec, P, 0.010, true},
+      {"default, Powell every step (--no-ik-table)", S, 4, Spec, P, 0.0125, false},
+      {"default, analytic IK", S, 4, Spec, A, 0.0125, false},
       {"default at 5 ms", S, 4, Spec, P, 0.005, true},
       {"4 corners, analytic IK, 5 ms", C, 4, Box, A, 0.005, false},
       {"2 corners, 5 ms", C, 2, Box, P, 0.005, false},
       {"1 corner, 5 ms", C, 1, Box, P, 0.005, false},
       {"2 corners, 10 ms", C, 2, Box, P, 0.010, true},
-      {"2 corners, 12.5 ms", C, 2, Box, P, 0.0125, true},
       {"1 corner, 10 ms", C, 1, Box, P, 0.010, true},
   };
 

@@ -59,22 +59,24 @@ enum class MotorRows { Boxed, Speculative };
 MotorRows motor_rows_by_name(const std::string& name);
 
 struct SimulationOptions {
-  // s, one solver step. 10 ms with the sole contact and split_failed_steps
-  // holds on every disturbance of the robustness table; with the corners, 10
-  // ms diverges on rough floors and 5 ms is the longest that holds (README,
-  // "Simulation speed").
-  double physics_step = 0.01;
+  // s, one solver step; 4 to a 50 ms control step. With the sole contact and
+  // split_failed_steps, 12.5 ms holds on every disturbance of the robustness
+  // table, survives each as often as the physics before (45 cells, no
+  // two-sided Fisher p below 0.15; 10 ms: 0.065) and walks the teacher 1.2x
+  // cheaper than 10 ms. With the corners, 10 ms diverges on rough floors and
+  // 5 ms is the longest that holds (README, "Simulation speed").
+  double physics_step = 0.0125;
   Solver solver = Solver::Step;
   MotorRows motor_rows = MotorRows::Speculative;  // dWorldStep only
   // A step in which ODE's LCP solver reports a failure ("LCP internal error")
-  // is done again as two half steps. Why: at 10 ms such a step can leave a
+  // is done again as two half steps. Why: at 10 ms such a step could leave a
   // paw spinning at over 1000 rad/s (a rough-floor walk diverged that way).
   bool split_failed_steps = true;
   // ODE's dParamFudgeFactor: the share of τmax that ODE applies, as an
   // explicit torque for a whole step, to a joint resting on a stop whose
   // motor drives away from it. ODE's 1 kicks a swinging paw (0.3 g·m² about
-  // its ankle) with 30 N·m: over 1000 rad/s at 10 ms (a walk with command
-  // noise diverged so, its rear ankle on the -60° stop). 0: the stop's own
+  // its ankle) with 30 N·m: over 1000 rad/s at 10 or 12.5 ms (a walk with
+  // command noise diverged so, its rear ankle on the -60° stop). 0: the stop's own
   // correction lets the joint go and the motor row takes over the next step,
   // as the motor law asks for only a small torque there.
   double stop_fudge_factor = 0;

@@ -67,6 +67,7 @@ TEST(PhysicsModel, AFailedSolveRedoneAsTwoHalfStepsDoesNotDiverge) {
   RobotModel m;
   m.contact.paw_contact = PawContact::Corners;
   SimulationOptions o;
+  o.physics_step = 0.01;
   o.motor_rows = MotorRows::Boxed;
   o.stop_fudge_factor = 1;
   o.rough.max_height = 0.005;
@@ -82,8 +83,8 @@ TEST(PhysicsModel, AFailedSolveRedoneAsTwoHalfStepsDoesNotDiverge) {
 }
 
 // ODE's own stop fudge factor (1) kicks the RL paw off its -60° stop with
-// 30 N·m for a whole 10 ms step when command noise puts the target just
-// above the stop: the walk diverges at 0.36 s.
+// 30 N·m for a whole step when command noise puts the target just above the
+// stop: the walk diverges at 0.36 s (at 10 ms and at 12.5 ms alike).
 TEST(PhysicsModel, NoTorqueKickAtTheStopsKeepsACommandNoiseWalkFinite) {
   const std::string dir = test_support::temp_dir();
   const std::string walk = test_support::tool_path("ode-teacher") +

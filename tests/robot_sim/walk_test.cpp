@@ -50,7 +50,7 @@ TEST(Walk, TeacherWalksForwardForThreeCyclesWithoutFalling) {
   for (double d : s.bumper_duty) EXPECT_NEAR(d, 0.5, 0.05);
   for (double r : s.tracking_rms) EXPECT_LT(r, 4.0);
   EXPECT_EQ(s.control_steps, 240);
-  EXPECT_EQ(s.physics_steps, 100 + 1200);  // 10 ms
+  EXPECT_EQ(s.physics_steps, 80 + 960);  // 12.5 ms
 }
 
 // A recorder of the loop's timing: observations at t = 0.05 c, targets held.
@@ -78,7 +78,7 @@ TEST(Walk, ObservesAtControlInstantsAndHoldsTheTargets) {
   Timing timing;
   run_walk(m, short_run(teacher, 20), teacher, &timing);
   EXPECT_EQ(timing.control_steps, 20);
-  EXPECT_EQ(timing.physics_steps, 100 + 100);
+  EXPECT_EQ(timing.physics_steps, 80 + 80);
 }
 
 TEST(Walk, TwoSimulationsCoexistAndAgree) {
