@@ -101,7 +101,8 @@ void add_walk_options(po::options_description& options) {
     ("solver", po::value<std::string>()->default_value("step"), "step (dWorldStep) or quick (dWorldQuickStep)")
     ("paw-contact", po::value<std::string>()->default_value("sole"),
      "sole (a flat paw as one contact carrying its sole's wrench) or corners (every point ODE finds; "
-     "the physics before, with --physics-step 0.005 --motor-rows boxed --no-step-split --stop-fudge 1)")
+     "the physics before, with --physics-step 0.005 --motor-rows boxed --no-step-split --stop-fudge 1, "
+     "and --no-ik-table for the teacher before)")
     ("motor-rows", po::value<std::string>()->default_value("speculative"),
      "speculative (solve with unbounded motors, again with tau_max only where needed) or boxed")
     ("no-step-split", "keep a physics step whose LCP solve failed instead of redoing it as two half steps")
