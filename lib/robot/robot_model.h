@@ -48,12 +48,12 @@ PawContact paw_contact_by_name(const std::string& name);
 // Contact and solver parameters (KNOWN-GOOD §6).
 struct ContactModel {
   // Sole: the same support (tipping and spin bounds of the whole sole) at
-  // half the rows. With it the default physics (10 ms, simulation.h) walks
-  // the 300 s teacher at 137x real time where Corners at 5 ms walked 30x
-  // (one benchmark run), 22.159 m against 22.170 m, and survives every
-  // disturbance of the robustness table as often as Corners did (45 cells,
-  // no two-sided Fisher p below 0.065; README, "Simulation speed").
-  // Corners: the physics before.
+  // half the rows. With it the default physics (12.5 ms, simulation.h) and
+  // the Powell table (teacher.h) walk the 300 s teacher in 0.16 of the CPU
+  // time that Corners at 5 ms took (median of five paired runs), 22.137 m
+  // against 22.170 m, and survive every disturbance of the robustness table
+  // as often as Corners did (45 cells, no two-sided Fisher p below 0.15;
+  // README, "Simulation speed"). Corners: the physics before.
   PawContact paw_contact = PawContact::Sole;
   // Contact points per geom pair. With Corners, 1 or 2 points step 2.7x /
   // 1.8x cheaper and walk the same on a flat floor (distance within 0.2%),
