@@ -5,3 +5,6 @@ foreach(src ${BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE cli elman robot snns_formats)
 endforeach()
+# teacher_bench --robustness-table runs the table's script with this build's tools.
+target_compile_definitions(teacher_bench PRIVATE BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+                                                 TOOLS_DIR="$<TARGET_FILE_DIR:ode-runner>")

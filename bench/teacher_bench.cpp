@@ -6,9 +6,11 @@
 // the IK alone. Survival under the robustness table's disturbances is
 // bench/physics_agreement.sh's part, the wall time of the whole table
 // bench/robustness_table_time.sh's.
-//   teacher_bench [--seconds S] [--repeat R] [--only TEXT]
+//   teacher_bench [--seconds S] [--repeat R] [--only TEXT] [--robustness-table PAPER_OUT]
 // (--only runs the configurations whose name contains TEXT, and the default
-// first as the reference.)
+// first as the reference; --robustness-table then times the full robustness
+// table with the nets of that samples/paper.sh output and this build's
+// tools, through bench/robustness_table_time.sh.)
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -79,11 +81,12 @@ double ik_seconds(IkMethod method, long steps) {
 int main(int argc, char** argv) {
   double seconds = 300;
   int repeat = 1;
-  std::string only;
+  std::string only, paper_out;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--seconds")) seconds = std::atof(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--repeat")) repeat = std::atoi(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--only")) only = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--robustness-table")) paper_out = argv[i + 1];
   }
   const long steps = static_cast<long>(seconds / 0.05 + 0.5);
   constexpr PawContact S = PawContact::Sole, C = PawContact::Corners;
@@ -122,5 +125,9 @@ int main(int argc, char** argv) {
     }
   std::printf("IK alone for %ld control steps (4 legs each), CPU: Powell %.3f s, analytic %.4f s\n", steps,
               ik_seconds(IkMethod::Powell, steps), ik_seconds(IkMethod::Analytic, steps));
-  return 0;
+  if (paper_out.empty()) return 0;
+  std::fflush(stdout);
+  const std::string command = std::string("'") + BENCH_DIR + "/robustness_table_time.sh' '" + TOOLS_DIR + "' '" +
+                              paper_out + "'";
+  return std::system(command.c_str()) == 0 ? 0 : 1;
 }
