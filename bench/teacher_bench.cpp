@@ -4,8 +4,7 @@
 // 5 ms, Powell every step), each change alone, and other configurations,
 // with the gait change (distance against the default) that each costs. Also
 // the IK alone. Survival under the robustness table's disturbances is
-// bench/physics_agreement.sh's part, the wall time of the whole table
-// bench/robustness_table_time.sh's.
+// bench/physics_agreement.sh's part.
 //   teacher_bench [--seconds S] [--repeat R] [--only TEXT] [--robustness-table PAPER_OUT]
 // (--only runs the configurations whose name contains TEXT, and the default
 // first as the reference; --robustness-table then times the full robustness

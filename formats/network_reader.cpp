@@ -16,7 +16,6 @@
 namespace snns {
 namespace {
 
-
 // SNNS's section titles, in the order its matcher tries them.
 enum class Title {
   File, GeneratedAt, NetworkName, NoOfUnits, NoOfConnections, NoOfUnitTypes, NoOfSiteTypes,

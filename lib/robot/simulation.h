@@ -76,9 +76,9 @@ struct SimulationOptions {
   // explicit torque for a whole step, to a joint resting on a stop whose
   // motor drives away from it. ODE's 1 kicks a swinging paw (0.3 g·m² about
   // its ankle) with 30 N·m: over 1000 rad/s at 10 or 12.5 ms (a walk with
-  // command noise diverged so, its rear ankle on the -60° stop). 0: the stop's own
-  // correction lets the joint go and the motor row takes over the next step,
-  // as the motor law asks for only a small torque there.
+  // command noise diverged so, its rear ankle on the -60° stop). 0: the
+  // stop's own correction lets the joint go and the motor row takes over the
+  // next step, as the motor law asks for only a small torque there.
   double stop_fudge_factor = 0;
   int quick_step_iterations = 20;
   double start_time = 0;         // s, the clock at construction

@@ -18,8 +18,8 @@ struct TeacherOptions {
   // microsecond) and solve the IK only the first time a phase comes up.
   // Exact to Powell's own accuracy: over the 300 s walk, solving every step
   // gives targets within 1.2e-5 rad of the table's, where both are up to
-  // 6.4e-4 rad from the closed form's. It makes the default teacher walk 1.19x
-  // faster (bench/teacher_bench; README, "Simulation speed").
+  // 6.4e-4 rad from the closed form's. It makes the default teacher walk 1.26x
+  // cheaper (bench/teacher_bench; README, "Simulation speed").
   bool tabulate = true;
 };
 
