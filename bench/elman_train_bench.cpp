@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "lib/cli/io.h"
-#include "lib/elman/files.h"
-#include "lib/elman/init.h"
-#include "lib/elman/training.h"
+#include "lib/nets/files.h"
+#include "lib/nets/init.h"
+#include "lib/nets/training.h"
 
 namespace {
 
@@ -37,12 +37,12 @@ double thread_cpu_now() {
   return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
-Run train(const elman::LoadedNet& loaded, const elman::PatternData& patterns, int cycles, bool fast) {
-  elman::ElmanNetwork net = loaded.net;
-  elman::NetState state = net.loaded_state();
-  elman::Drand48 random(7);
-  elman::je_weights(net, state, {0.0001f, -0.0001f, 0.0f, 1.0f, 0.2f}, random);
-  elman::Trainer trainer(elman::LearnSpec::from_snns("JE_Rprop", {0.001f, 0.01f, 5.0f, 0.0f}), fast);
+Run train(const nets::LoadedNet& loaded, const nets::PatternData& patterns, int cycles, bool fast) {
+  nets::Network net = loaded.net;
+  nets::NetState state = net.loaded_state();
+  nets::Drand48 random(7);
+  nets::je_weights(net, state, {0.0001f, -0.0001f, 0.0f, 1.0f, 0.2f}, random);
+  nets::Trainer trainer(nets::LearnSpec::from_snns("JE_Rprop", {0.001f, 0.01f, 5.0f, 0.0f}), fast);
   float sse = 0;
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();
@@ -61,8 +61,8 @@ int main(int argc, char** argv) {
   try {
     auto net_text = cli::read_input(dir + "/start.net");
     auto pat_text = cli::read_input(dir + "/train.pat");
-    elman::LoadedNet loaded = elman::load_net(net_text.text, net_text.name);
-    elman::PatternData patterns = elman::load_patterns(pat_text.text, pat_text.name);
+    nets::LoadedNet loaded = nets::load_net(net_text.text, net_text.name);
+    nets::PatternData patterns = nets::load_patterns(pat_text.text, pat_text.name);
     const double steps = static_cast<double>(patterns.count) * cycles;
     const std::string only = argc > 3 ? argv[3] : "both";
     const int runs = argc > 4 ? std::max(1, std::stoi(argv[4])) : 5;

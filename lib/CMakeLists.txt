@@ -12,9 +12,9 @@ endfunction()
 add_project_library(cli)
 target_link_libraries(cli PUBLIC snns_formats Boost::program_options)
 
-# Elman/Jordan networks and SNNS's JE_ training arithmetic.
-add_project_library(elman)
-target_link_libraries(elman PUBLIC snns_formats Eigen3::Eigen Threads::Threads)
+# SNNS nets (feed-forward, Elman, Jordan): the model, forward passes, learning, init and update functions.
+add_project_library(nets)
+target_link_libraries(nets PUBLIC snns_formats Eigen3::Eigen Threads::Threads)
 
 # The quadruped: robot description, ODE simulation, gait, IK, controllers.
 add_project_library(robot)
@@ -23,7 +23,7 @@ target_link_libraries(robot PUBLIC PkgConfig::ODE Eigen3::Eigen Boost::boost Thr
 # Closed-loop gait control: the trained net as a controller, the shared walk
 # options, trials with disturbances, phase-aligned comparison, trajectories.
 add_project_library(control)
-target_link_libraries(control PUBLIC robot elman cli ${CMAKE_DL_LIBS})
+target_link_libraries(control PUBLIC robot nets cli ${CMAKE_DL_LIBS})
 
 # Exporting a trained net: C source and ONNX. The C header carries the plugin
 # entry table's definition (export/export_entry.h) as text.
@@ -33,7 +33,7 @@ file(WRITE ${PROJECT_BINARY_DIR}/generated/export_entry_text.h.in
      "#pragma once\n// Made by lib/CMakeLists.txt from lib/export/export_entry.h.\ninline constexpr const char* kExportEntryText = R\"entry(@EXPORT_ENTRY_TEXT@)entry\";\n")
 configure_file(${PROJECT_BINARY_DIR}/generated/export_entry_text.h.in ${PROJECT_BINARY_DIR}/generated/export_entry_text.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/export/export_entry.h)
-target_link_libraries(export PUBLIC elman snns_formats onnx)
+target_link_libraries(export PUBLIC nets snns_formats onnx)
 
 # Survival statistics (Wilson intervals, Fisher exact tests) and the
 # survival table of a walk sweep.

@@ -53,10 +53,10 @@ endfunction()
 add_suite(cli unit LIBS cli TOOLS snns-fmt ode-teacher ode-runner elman-net elman-train elman-test elman-export)
 add_suite(formats unit LIBS snns_formats cli TOOLS snns-fmt)
 add_suite(formats_interop interop LIBS snns_formats cli TOOLS snns-fmt)
-add_suite(elman unit LIBS elman cli TOOLS elman-net elman-train elman-test)
-add_suite(elman_interop interop LIBS elman cli TOOLS elman-net elman-train elman-test)
-add_suite(robot unit LIBS robot elman cli TOOLS ode-teacher ode-runner)
-add_suite(robot_sim sim LIBS robot elman cli TOOLS ode-teacher ode-runner)
+add_suite(nets unit LIBS nets cli TOOLS elman-net elman-train elman-test)
+add_suite(nets_interop interop LIBS nets cli TOOLS elman-net elman-train elman-test)
+add_suite(robot unit LIBS robot nets cli TOOLS ode-teacher ode-runner)
+add_suite(robot_sim sim LIBS robot nets cli TOOLS ode-teacher ode-runner)
 add_suite(control unit LIBS control TOOLS ode-runner)
 add_suite(control_sim sim LIBS control TOOLS ode-runner ode-teacher elman-net elman-train)
 # elman-export: the C export against our forward pass (compiled by gcc and
@@ -65,7 +65,7 @@ add_suite(control_sim sim LIBS control TOOLS ode-runner ode-teacher elman-net el
 # exported C as ode-runner's plugin.
 include(${PROJECT_SOURCE_DIR}/cmake/onnxruntime.cmake)
 add_library(export_test_support STATIC export_support/onnx_model.cpp)
-target_link_libraries(export_test_support PUBLIC test_support elman onnx)
+target_link_libraries(export_test_support PUBLIC test_support nets onnx)
 target_compile_definitions(export_test_support PUBLIC ORT_DIR="${ORT_DIR}")
 add_suite(export unit LIBS export_test_support TOOLS elman-export elman-net elman-test)
 add_suite(export_interop interop LIBS export_test_support TOOLS elman-export elman-test ode-teacher ode-runner)
@@ -91,16 +91,16 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay.cmake)
 # no AVX-512, so the AVX2/SSE paths that CPUs without it run are tested on
 # this one too.
 find_program(VALGRIND valgrind)
-if(VALGRIND AND TARGET elman_tests)
-  add_test(NAME elman_without_avx512
-           COMMAND ${VALGRIND} --tool=none -q $<TARGET_FILE:elman_tests> --gtest_filter=Recurrence*:BatchEngine*:Reference*)
-  add_test(NAME elman_interop_without_avx512
-           COMMAND ${VALGRIND} --tool=none -q --trace-children=yes $<TARGET_FILE:elman_interop_tests>
+if(VALGRIND AND TARGET nets_tests)
+  add_test(NAME nets_without_avx512
+           COMMAND ${VALGRIND} --tool=none -q $<TARGET_FILE:nets_tests> --gtest_filter=Recurrence*:BatchEngine*:Reference*)
+  add_test(NAME nets_interop_without_avx512
+           COMMAND ${VALGRIND} --tool=none -q --trace-children=yes $<TARGET_FILE:nets_interop_tests>
                    --gtest_filter=*GoldenTrain*)
-  set_tests_properties(elman_without_avx512 elman_interop_without_avx512 PROPERTIES LABELS portable)
+  set_tests_properties(nets_without_avx512 nets_interop_without_avx512 PROPERTIES LABELS portable)
   # The longest test of all (about 80 s): started first, so that a parallel
   # ctest (-j) runs the rest beside it instead of waiting for it at the end.
-  set_tests_properties(elman_interop_without_avx512 PROPERTIES COST 1000)
+  set_tests_properties(nets_interop_without_avx512 PROPERTIES COST 1000)
 endif()
 # The next longest, the end-to-end runs, right after it.
 foreach(whole pipeline beyond viewer)

@@ -3,7 +3,7 @@
 
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
-#include "lib/elman/files.h"
+#include "lib/nets/files.h"
 #include "lib/export/exporter.h"
 
 namespace {
@@ -20,7 +20,7 @@ void run(const po::variables_map& vm) {
     throw cli::UsageError(e.what());
   }
   cli::InputText input = cli::read_input(vm["net"].as<std::string>());
-  const elman::LoadedNet loaded = elman::load_net(input.text, input.name);
+  const nets::LoadedNet loaded = nets::load_net(input.text, input.name);
   // Everything is made before anything is written.
   const std::vector<netexport::ExportedFile> files = exporter->files(loaded, name);
   const std::string folder = vm["output"].as<std::string>();

@@ -6,9 +6,9 @@
 #include "formats/timestamp.h"
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
-#include "lib/elman/bignet.h"
-#include "lib/elman/init.h"
-#include "lib/elman/network.h"
+#include "lib/nets/bignet.h"
+#include "lib/nets/init.h"
+#include "lib/nets/network.h"
 
 namespace {
 
@@ -34,7 +34,7 @@ std::vector<int> int_list(const std::string& text, const char* option) {
 }
 
 void run(const po::variables_map& vm) {
-  elman::BignetOptions o;
+  nets::BignetOptions o;
   o.jordan = vm.count("jordan") != 0;
   o.output_context = vm.count("output-context") != 0;
   o.units.push_back(vm["inputs"].as<int>());
@@ -47,20 +47,20 @@ void run(const po::variables_map& vm) {
   }
   o.hidden_act = vm["hidden-act"].as<std::string>();
   o.output_act = vm["output-act"].as<std::string>();
-  elman::parse_act_func(o.hidden_act);
-  elman::parse_act_func(o.output_act);
+  nets::parse_act_func(o.hidden_act);
+  nets::parse_act_func(o.output_act);
   if (vm.count("name")) o.name = vm["name"].as<std::string>();
-  snns::NetworkFile file = elman::make_bignet(o);
+  snns::NetworkFile file = nets::make_bignet(o);
   if (vm.count("init-func")) {
     if (vm["init-func"].as<std::string>() != "JE_Weights")
       throw std::runtime_error("init function not supported: " + vm["init-func"].as<std::string>() + " (JE_Weights is)");
     if (!vm.count("seed")) throw cli::UsageError("--init-func needs --seed");
-    auto init = elman::JeWeightsOptions::from_snns(
+    auto init = nets::JeWeightsOptions::from_snns(
         vm.count("init-params") ? vm["init-params"].as<std::vector<float>>() : std::vector<float>{});
-    elman::ElmanNetwork net = elman::ElmanNetwork::from_file(file, "elman-net");
-    elman::NetState state = net.loaded_state();
-    elman::Drand48 random(vm["seed"].as<long>());
-    elman::je_weights(net, state, init, random);
+    nets::Network net = nets::Network::from_file(file, "elman-net");
+    nets::NetState state = net.loaded_state();
+    nets::Drand48 random(vm["seed"].as<long>());
+    nets::je_weights(net, state, init, random);
     net.store(state, file);
   } else if (vm.count("init-params") || vm.count("seed")) {
     throw cli::UsageError("--init-params and --seed need --init-func");

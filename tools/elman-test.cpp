@@ -7,13 +7,13 @@
 #include "formats/timestamp.h"
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
-#include "lib/elman/files.h"
-#include "lib/elman/order.h"
-#include "lib/elman/training.h"
+#include "lib/nets/files.h"
+#include "lib/nets/order.h"
+#include "lib/nets/training.h"
 
 namespace {
 
-using namespace elman;
+using namespace nets;
 namespace po = cli::po;
 
 void run(const po::variables_map& vm) {
@@ -24,7 +24,7 @@ void run(const po::variables_map& vm) {
   cli::InputText pattern_input = cli::read_input(vm["patterns"].as<std::string>());
   PatternData patterns = load_patterns(pattern_input.text, pattern_input.name);
   check_fits(loaded.net, patterns, pattern_input.name);
-  ElmanNetwork net = loaded.net;
+  Network net = loaded.net;
   if (vm.count("context-act"))
     for (int c : net.contexts) net.initial_act[c] = vm["context-act"].as<float>();
 

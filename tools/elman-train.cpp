@@ -15,15 +15,15 @@
 #include "lib/cli/interrupt.h"
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
-#include "lib/elman/files.h"
-#include "lib/elman/init.h"
-#include "lib/elman/order.h"
-#include "lib/elman/training.h"
-#include "lib/elman/training_session.h"
+#include "lib/nets/files.h"
+#include "lib/nets/init.h"
+#include "lib/nets/order.h"
+#include "lib/nets/training.h"
+#include "lib/nets/training_session.h"
 
 namespace {
 
-using namespace elman;
+using namespace nets;
 namespace po = cli::po;
 
 std::string checkpoint_name(const std::string& pattern, int cycle) {
@@ -34,7 +34,7 @@ std::string checkpoint_name(const std::string& pattern, int cycle) {
   return buffer;
 }
 
-std::string result_text(const ElmanNetwork& net, const NetState& state, const PatternData& patterns) {
+std::string result_text(const Network& net, const NetState& state, const PatternData& patterns) {
   JeOrderState order = je_order_continue(net, state);
   ResultOptions options;
   options.include_input = options.include_target = true;
@@ -57,7 +57,7 @@ class SessionHooks : public SessionObserver {
   SessionHooks(const LoadedNet& loaded, std::string pattern, std::vector<std::string>& kept, bool progress, int cycles)
       : loaded_(loaded), pattern_(std::move(pattern)), kept_(kept), progress_(progress), cycles_(cycles) {}
 
-  void checkpoint(int cycle, const ElmanNetwork& net, const NetState& state) override {
+  void checkpoint(int cycle, const Network& net, const NetState& state) override {
     kept_.push_back(checkpoint_name(pattern_, cycle));
     cli::write_output(kept_.back(), net_text(loaded_, net, state));
   }
@@ -142,7 +142,7 @@ void run(const po::variables_map& vm) {
     init = JeWeightsOptions::from_snns(vm.count("init-params") ? vm["init-params"].as<std::vector<float>>()
                                                                : std::vector<float>{});
 
-  ElmanNetwork net = loaded.net;
+  Network net = loaded.net;
   NetState state = net.loaded_state();
   Trainer trainer(spec, vm.count("fast") != 0);
   if (init) {

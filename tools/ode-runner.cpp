@@ -21,7 +21,7 @@
 #include "lib/control/selection.h"
 #include "lib/control/trials.h"
 #include "lib/control/walk_setup.h"
-#include "lib/elman/files.h"
+#include "lib/nets/files.h"
 #include "formats/pattern_file.h"
 #include "formats/timestamp.h"
 
@@ -146,7 +146,7 @@ void run(const po::variables_map& vm) {
 
   std::vector<control::GaitNet> nets;
   for (const NetFile& f : net_files) {
-    elman::LoadedNet loaded = elman::load_net(f.text, f.path);
+    nets::LoadedNet loaded = nets::load_net(f.text, f.path);
     control::check_gait_net(loaded.net, f.path);
     nets.push_back({f.path, std::move(loaded.net), nullptr});
   }

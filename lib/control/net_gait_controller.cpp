@@ -7,7 +7,7 @@
 
 namespace control {
 
-void check_gait_net(const elman::ElmanNetwork& net, const std::string& name) {
+void check_gait_net(const nets::Network& net, const std::string& name) {
   const int inputs = static_cast<int>(net.inputs.size());
   if ((inputs != kGaitInputs && inputs != kGaitImuInputs) || net.outputs.size() != kGaitOutputs)
     throw std::invalid_argument(name + ": a gait net needs " + std::to_string(kGaitInputs) + " inputs (or " +
@@ -27,13 +27,13 @@ robot::Angles decode_outputs(const GaitIo& io, const std::vector<float>& outputs
   return io.decode(out);
 }
 
-NetGaitController::NetGaitController(const elman::ElmanNetwork& net, const GaitIo& io,
+NetGaitController::NetGaitController(const nets::Network& net, const GaitIo& io,
                                      const NetGaitControllerOptions& options)
     : net_(net),
       io_(io),
       noise_(options.sensor_noise_deg, options.noise_seed, "sensor noise"),
       imu_noise_(options.imu_noise_deg, options.noise_seed, "IMU noise"),
-      state_(elman::je_order_start(net, options.context_init)),
+      state_(nets::je_order_start(net, options.context_init)),
       inputs_(io.inputs()),
       outputs_(kGaitOutputs) {
   check_gait_net(net, "net");
@@ -45,7 +45,7 @@ NetGaitController::NetGaitController(const elman::ElmanNetwork& net, const GaitI
 robot::Angles NetGaitController::targets(const robot::Observation& observation) {
   const GaitInputs in = io_.encode(noise_(observation.angles), observation.bumpers, imu_noise_(observation.imu));
   std::copy(in.begin(), in.end(), inputs_.begin());
-  elman::je_order_step(net_, state_, inputs_.data(), outputs_.data());
+  nets::je_order_step(net_, state_, inputs_.data(), outputs_.data());
   return decode_outputs(io_, outputs_, observation.time);
 }
 

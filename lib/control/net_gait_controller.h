@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "lib/control/gait_io.h"
-#include "lib/elman/order.h"
+#include "lib/nets/order.h"
 #include "lib/robot/gait_controller.h"
 
 namespace control {
@@ -26,21 +26,21 @@ struct NetGaitControllerOptions {
 class NetGaitController : public robot::GaitController {
  public:
   // Throws std::invalid_argument unless the net has the gait's 16 inputs and 12 outputs.
-  NetGaitController(const elman::ElmanNetwork& net, const GaitIo& io, const NetGaitControllerOptions& options);
+  NetGaitController(const nets::Network& net, const GaitIo& io, const NetGaitControllerOptions& options);
   // Throws std::runtime_error when the net's outputs are not finite.
   robot::Angles targets(const robot::Observation& observation) override;
 
  private:
-  const elman::ElmanNetwork& net_;
+  const nets::Network& net_;
   GaitIo io_;
   AngleNoise noise_;
   ImuNoise imu_noise_;
-  elman::JeOrderState state_;
+  nets::JeOrderState state_;
   std::vector<float> inputs_, outputs_;
 };
 
 // Checks the shape a gait net needs; throws std::invalid_argument naming `name`.
-void check_gait_net(const elman::ElmanNetwork& net, const std::string& name);
+void check_gait_net(const nets::Network& net, const std::string& name);
 
 // A gait net's 12 outputs as joint targets (GaitIo::decode), for every net
 // controller; throws std::runtime_error when one is not finite at `time` (s).

@@ -13,7 +13,7 @@
 #include "formats/pattern_file.h"
 #include "lib/control/phase_alignment.h"
 #include "lib/control/walk_setup.h"
-#include "lib/elman/network.h"
+#include "lib/nets/network.h"
 #include "lib/robot/walk_metrics.h"
 
 namespace control {
@@ -29,7 +29,7 @@ class NetPlugin;
 // into a plugin (then `plugin` is set and `net` unused).
 struct GaitNet {
   std::string name;  // file name, for tables and messages
-  elman::ElmanNetwork net;
+  nets::Network net;
   std::shared_ptr<const NetPlugin> plugin;
 };
 

@@ -11,8 +11,8 @@
 namespace netexport {
 namespace {
 
-using elman::ActFunc;
-using elman::OutFunc;
+using nets::ActFunc;
+using nets::OutFunc;
 
 // A float as a C float literal that reads back as exactly this float.
 std::string literal(float v) {
@@ -47,7 +47,7 @@ const char* out_helper(OutFunc f) {
   return nullptr;
 }
 
-// The helpers, each the C form of the function of lib/elman/arith.h it is
+// The helpers, each the C form of the function of lib/nets/arith.h it is
 // named after; only those the net uses are written (unused static functions
 // are warnings).
 std::string helper_code(const std::string& name, const std::string& helper) {
@@ -96,7 +96,7 @@ class Writer {
   // net = the sum of the unit's links in the forward pass's order.
   void net_input(std::ostream& o, const PlannedUnit& p) {
     o << "\n  /* unit " << p.unit + 1 << " (" << comment_safe(plan_.unit_names[p.unit]) << "), "
-      << elman::act_func_name(p.act) << " */\n  net = 0.0f;\n";
+      << nets::act_func_name(p.act) << " */\n  net = 0.0f;\n";
     for (const PlannedLink& l : p.links) o << "  net = net + " << literal(l.weight) << " * " << value(l.source) << ";\n";
   }
 
@@ -207,7 +207,7 @@ std::string source_file(const StepPlan& plan, const std::string& name) {
 
 }  // namespace
 
-std::vector<ExportedFile> CExporter::files(const elman::LoadedNet& net, const std::string& name) const {
+std::vector<ExportedFile> CExporter::files(const nets::LoadedNet& net, const std::string& name) const {
   const StepPlan plan = plan_step(net.net, unit_names(net.file), net.name);
   return {{name + ".h", header(plan, name, net.name)}, {name + ".c", source_file(plan, name)}};
 }

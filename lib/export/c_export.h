@@ -10,7 +10,7 @@ namespace netexport {
 
 class CExporter : public Exporter {
  public:
-  std::vector<ExportedFile> files(const elman::LoadedNet& net, const std::string& name) const override;
+  std::vector<ExportedFile> files(const nets::LoadedNet& net, const std::string& name) const override;
 };
 
 }  // namespace netexport

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "lib/elman/files.h"
+#include "lib/nets/files.h"
 
 namespace netexport {
 
@@ -19,7 +19,7 @@ class Exporter {
   virtual ~Exporter() = default;
   // Throws std::runtime_error "SOURCE: what is wrong" for a net that cannot
   // be exported. `name` must already be a valid C identifier (check_name).
-  virtual std::vector<ExportedFile> files(const elman::LoadedNet& net, const std::string& name) const = 0;
+  virtual std::vector<ExportedFile> files(const nets::LoadedNet& net, const std::string& name) const = 0;
 };
 
 // "c" or "onnx"; throws std::invalid_argument for anything else.

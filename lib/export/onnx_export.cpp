@@ -15,8 +15,8 @@
 namespace netexport {
 namespace {
 
-using elman::ActFunc;
-using elman::OutFunc;
+using nets::ActFunc;
+using nets::OutFunc;
 
 constexpr int kOpset = 13;
 
@@ -260,7 +260,7 @@ std::string state_text(const std::vector<float>& state) {
 
 }  // namespace
 
-std::vector<ExportedFile> OnnxExporter::files(const elman::LoadedNet& net, const std::string& name) const {
+std::vector<ExportedFile> OnnxExporter::files(const nets::LoadedNet& net, const std::string& name) const {
   const StepPlan plan = plan_step(net.net, unit_names(net.file), net.name);
   onnx::ModelProto model;
   model.set_ir_version(onnx::IR_VERSION);

@@ -12,14 +12,14 @@ void check_finite(float v, const std::string& what, const std::string& name) {
 
 }  // namespace
 
-StepPlan plan_step(const elman::ElmanNetwork& net, const std::vector<std::string>& unit_names, const std::string& name) {
+StepPlan plan_step(const nets::Network& net, const std::vector<std::string>& unit_names, const std::string& name) {
   if (net.contexts.empty()) throw std::runtime_error(name + ": no context units: elman-export needs a recurrent net");
   StepPlan plan;
   plan.unit_count = net.unit_count;
   plan.unit_names = unit_names;
   plan.input_units = net.inputs;
   for (int u : net.inputs) plan.input_out.push_back(net.out_func[u]);
-  const elman::NetState loaded = net.loaded_state();
+  const nets::NetState loaded = net.loaded_state();
 
   // Where each unit's output is read from while the step runs; -1: not yet.
   std::vector<Source> where(net.unit_count, {Source::Kind::Input, -1, 0});

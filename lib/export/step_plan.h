@@ -1,16 +1,16 @@
 #pragma once
-// One JE_Order step (lib/elman/order.cpp) spelled out for code generators:
+// One JE_Order step (lib/nets/order.cpp) spelled out for code generators:
 // which unit is computed when, and where each link's source value comes from
 // at that moment. Every exporter follows this plan, so the generated code
 // repeats the forward pass's operations in the forward pass's order.
 #include <string>
 #include <vector>
 
-#include "lib/elman/network.h"
+#include "lib/nets/network.h"
 
 namespace netexport {
 
-// ElmanNetwork::from_file's checks (no dead units, no loop without a
+// Network::from_file's checks (no dead units, no loop without a
 // context, outputs feed only contexts) make every unit a step reads an input,
 // a context (last step's value) or a unit computed earlier in the step.
 struct Source {
@@ -27,8 +27,8 @@ struct PlannedLink {
 
 struct PlannedUnit {
   int unit = 0;  // 0-based unit
-  elman::ActFunc act = elman::ActFunc::Identity;
-  elman::OutFunc out = elman::OutFunc::Identity;
+  nets::ActFunc act = nets::ActFunc::Identity;
+  nets::OutFunc out = nets::OutFunc::Identity;
   float bias = 0;
   std::vector<PlannedLink> links;  // in the forward pass's summation order
 };
@@ -36,7 +36,7 @@ struct PlannedUnit {
 struct StepPlan {
   int unit_count = 0;
   std::vector<std::string> unit_names;   // as in the .net file, for comments
-  std::vector<elman::OutFunc> input_out;  // out function of each input unit
+  std::vector<nets::OutFunc> input_out;  // out function of each input unit
   std::vector<int> input_units;
   // Hidden units, then output units, in update order.
   std::vector<PlannedUnit> computed;
@@ -50,6 +50,6 @@ struct StepPlan {
 
 // Throws std::runtime_error "NAME: what is wrong" for a net that cannot be
 // exported: no context unit, or a weight, bias or activation that is not finite.
-StepPlan plan_step(const elman::ElmanNetwork& net, const std::vector<std::string>& unit_names, const std::string& name);
+StepPlan plan_step(const nets::Network& net, const std::vector<std::string>& unit_names, const std::string& name);
 
 }  // namespace netexport

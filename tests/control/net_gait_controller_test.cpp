@@ -64,7 +64,7 @@ robot::Observation observation(const robot::Angles& angles) {
 
 TEST(NetGaitController, CopyingNetReturnsTheMeasuredAnglesAndClampsToTheLimits) {
   Fixture fx;
-  const elman::ElmanNetwork net = elman::ElmanNetwork::from_file(accumulator_net(0.0f), "copy");
+  const nets::Network net = nets::Network::from_file(accumulator_net(0.0f), "copy");
   control::NetGaitControllerOptions options;
   options.context_init = 0.0f;
   control::NetGaitController controller(net, fx.io, options);
@@ -86,7 +86,7 @@ TEST(NetGaitController, CopyingNetReturnsTheMeasuredAnglesAndClampsToTheLimits) 
 
 TEST(NetGaitController, ContextsCarryOverFromStepToStep) {
   Fixture fx;
-  const elman::ElmanNetwork net = elman::ElmanNetwork::from_file(accumulator_net(0.25f), "acc");
+  const nets::Network net = nets::Network::from_file(accumulator_net(0.25f), "acc");
   robot::Angles angles{};
   const robot::Range hip = fx.model.limit(robot::FL, 0);
   const robot::Range span = fx.io.span(0);
@@ -112,18 +112,18 @@ TEST(NetGaitController, NonFiniteOutputsStopTheWalk) {
   NetworkFile f = accumulator_net(0.0f);
   f.units[17].bias = NAN;  // output 1
   f.units[17].act_func = "Act_IdentityPlusBias";
-  const elman::ElmanNetwork net = elman::ElmanNetwork::from_file(f, "nan");
+  const nets::Network net = nets::Network::from_file(f, "nan");
   control::NetGaitController controller(net, fx.io, {});
   EXPECT_THROW(controller.targets(observation({})), std::runtime_error);
 }
 
 TEST(NetGaitController, RefusesNetsThatAreNot16By12) {
-  const elman::ElmanNetwork net = elman::ElmanNetwork::from_file(accumulator_net(0.0f), "ok");
+  const nets::Network net = nets::Network::from_file(accumulator_net(0.0f), "ok");
   EXPECT_NO_THROW(control::check_gait_net(net, "ok"));
   NetworkFile g = accumulator_net(0.0f);
   g.units.erase(g.units.begin() + 28);  // output unit 29: 11 outputs left, the context is now unit 29
   g.units[16].links = {Link{1, 1.0f}, Link{29, 1.0f}};
-  const elman::ElmanNetwork small = elman::ElmanNetwork::from_file(g, "small");
+  const nets::Network small = nets::Network::from_file(g, "small");
   EXPECT_THROW(control::check_gait_net(small, "small"), std::invalid_argument);
   Fixture fx;
   EXPECT_THROW(control::NetGaitController(small, fx.io, {}), std::invalid_argument);

@@ -9,7 +9,7 @@
 
 #include "formats/pattern_file.h"
 #include "lib/control/trials.h"
-#include "lib/elman/files.h"
+#include "lib/nets/files.h"
 #include "support/test_support.h"
 
 namespace {
@@ -78,7 +78,7 @@ TEST_F(Dagger, ANetsWalkIsUnchangedByLabellingAndEveryStepGetsTheTeachersLabel) 
   setup.disturbances.push_impulse = 4;
   setup.disturbances.push_time = 2;
   const std::vector<control::GaitNet> nets{
-      {"net", elman::load_net(test_support::read_file(path), path).net, nullptr}};
+      {"net", nets::load_net(test_support::read_file(path), path).net, nullptr}};
   const std::vector<control::TrialSpec> specs{{control::ControllerKind::Net, 0, 0, 3}};
   control::TrialOptions plain, labelled;
   plain.context_init = labelled.context_init = 0.2f;

@@ -8,8 +8,8 @@
 
 #include "formats/network_file.h"
 #include "formats/timestamp.h"
-#include "lib/elman/files.h"
-#include "lib/elman/random.h"
+#include "lib/nets/files.h"
+#include "lib/nets/random.h"
 #include "support/test_support.h"
 
 namespace export_tests {
@@ -28,7 +28,7 @@ inline std::string float_text(float v) {
 
 // A pattern file of `count` patterns, inputs and targets in [-1, 1).
 inline std::string random_pattern_file(int count, int inputs, int outputs, long seed) {
-  elman::Drand48 r(seed);
+  nets::Drand48 r(seed);
   std::string t = "SNNS pattern definition file V3.2\ngenerated at Mon Jan  1 00:00:00 2001\n\n\nNo. of patterns : " +
                   std::to_string(count) + "\nNo. of input units : " + std::to_string(inputs) +
                   "\nNo. of output units : " + std::to_string(outputs) + "\n\n";
@@ -46,7 +46,7 @@ inline std::string random_pattern_file(int count, int inputs, int outputs, long 
 // holds ("%.9g" reads back as the same float with scanf's %f).
 inline std::string replay_inputs(const std::string& pattern_path) {
   const std::string text = test_support::read_file(pattern_path);
-  const elman::PatternData p = elman::load_patterns(text, pattern_path);
+  const nets::PatternData p = nets::load_patterns(text, pattern_path);
   std::string rows;
   for (int k = 0; k < p.count; ++k) {
     for (int i = 0; i < p.inputs; ++i) rows += (i ? "\t" : "") + float_text(p.input_of(k)[i]);

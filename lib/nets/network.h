@@ -1,0 +1,80 @@
+#pragma once
+// A partial-recurrent (Elman/Jordan) net as SNNS's JE_ functions see it
+// (shared/snns/ELMAN.md §1): flat float arrays indexed by unit (unit number
+// minus 1), incoming links in memory order as CSR arrays, and the four
+// topological lists.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "formats/network_file.h"
+#include "lib/nets/arith.h"
+
+namespace nets {
+
+enum class Kind : std::uint8_t { Input, Hidden, Output, Context };
+
+// Activation and output of every unit: what a JE_ function changes besides
+// the weights.
+struct NetState {
+  std::vector<float> act;
+  std::vector<float> out;
+};
+
+struct Network {
+  int unit_count = 0;
+  std::vector<Kind> kind;
+  std::vector<std::uint8_t> special;  // si/so: never trained (ELMAN.md §1.1)
+  std::vector<ActFunc> act_func;
+  std::vector<OutFunc> out_func;
+  std::vector<float> bias;
+  std::vector<float> initial_act;  // i_act: where every epoch puts the contexts
+  std::vector<float> file_act;     // the act column as read
+  // Links into unit u: indices link_begin[u] .. link_begin[u+1]-1.
+  std::vector<int> link_begin;
+  std::vector<int> link_src;  // 0-based source unit
+  std::vector<float> weight;
+  // ELMAN.md §1.4, 0-based unit indices.
+  std::vector<int> inputs, hidden, outputs, contexts;
+
+  int link_count() const { return static_cast<int>(weight.size()); }
+  // Trainable parameters are numbered bias u -> u, link l -> unit_count + l.
+  int parameter_count() const { return unit_count + link_count(); }
+
+  // Checks the net as SNNS's JE check and sort do (cycles, dead units, input
+  // units with incoming links, outputs feeding non-context units, no inputs
+  // or outputs) and builds the lists. Throws std::runtime_error
+  // "NAME: what is wrong" (NAME: the file name for messages).
+  static Network from_file(const snns::NetworkFile& file, const std::string& name);
+
+  // The state right after loading: act from the file, out = outfunc(act).
+  NetState loaded_state() const;
+
+  // Writes weights, biases, initial activations and the state's activations
+  // back into `file`, which must be the file this net was made from (or a
+  // copy): same units, same links (std::logic_error otherwise); everything
+  // else is left as it is.
+  void store(const NetState& state, snns::NetworkFile& file) const;
+};
+
+// Output of unit u from its net input, as SNNS's act and out functions give it.
+inline float net_input(const Network& net, const std::vector<float>& out, int u) {
+  float s = 0.0f;
+  for (int l = net.link_begin[u]; l < net.link_begin[u + 1]; ++l) s = s + net.weight[l] * out[net.link_src[l]];
+  return s;
+}
+
+inline void update_unit(const Network& net, NetState& state, int u) {
+  float a = activation(net.act_func[u], net_input(net, state.out, u), net.bias[u]);
+  state.act[u] = a;
+  state.out[u] = output(net.out_func[u], a);
+}
+
+// ELMAN.md §4.1: contexts back to i_act.
+void reset_contexts(const Network& net, NetState& state);
+
+ActFunc parse_act_func(const std::string& name);
+OutFunc parse_out_func(const std::string& name);
+const char* act_func_name(ActFunc f);
+
+}  // namespace nets
