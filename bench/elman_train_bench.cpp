@@ -42,7 +42,7 @@ Run train(const nets::LoadedNet& loaded, const nets::PatternData& patterns, int 
   nets::NetState state = net.loaded_state();
   nets::Drand48 random(7);
   nets::je_weights(net, state, {0.0001f, -0.0001f, 0.0f, 1.0f, 0.2f}, random);
-  nets::Trainer trainer(nets::LearnSpec::from_snns("JE_Rprop", {0.001f, 0.01f, 5.0f, 0.0f}), fast);
+  nets::JeTrainer trainer(nets::LearnSpec::from_snns("JE_Rprop", {0.001f, 0.01f, 5.0f, 0.0f}), fast);
   float sse = 0;
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();

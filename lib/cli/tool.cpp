@@ -144,4 +144,10 @@ int run_tool(const ToolInfo& info, int argc, char** argv, po::options_descriptio
   return 1;
 }
 
+std::string program_name(const char* argv0, const std::string& fallback) {
+  const std::string path = argv0 ? argv0 : "";
+  const std::string base = path.substr(path.find_last_of('/') + 1);
+  return base.empty() ? fallback : base;
+}
+
 }  // namespace cli

@@ -28,6 +28,10 @@ int run_tool(const ToolInfo& info, int argc, char** argv, po::options_descriptio
              const po::positional_options_description& positional,
              const std::function<void(const po::variables_map&)>& body);
 
+// The name the program was started by (argv[0] without its folder), or
+// `fallback` where argv[0] is empty.
+std::string program_name(const char* argv0, const std::string& fallback);
+
 // A whole finite number, or cli::UsageError "OPTION: not a number (near "text")".
 double parse_number(const std::string& text, const std::string& option);
 

@@ -30,6 +30,9 @@ class LearningFunction {
   // init flags). Returns SSE.
   virtual float test(const Network& net, NetState& state, const PatternData& patterns,
                      const std::vector<int>& order) = 0;
+  // Throws std::runtime_error where SNNS would fail (or crash) training or
+  // testing this net on these patterns; called before anything is written.
+  virtual void check(const Network& /*net*/, const PatternData& /*patterns*/) const {}
   // initNet() ran: the next cycle initialises the learning state again.
   virtual void network_initialised() = 0;
   // Where SNNS's function has a termination criterion (SCG): true once it

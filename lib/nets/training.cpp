@@ -114,24 +114,28 @@ void update_contexts(const Network& net, NetState& state, const float* target, f
   for (size_t k = 0; k < net.outputs.size(); ++k) state.out[net.outputs[k]] = saved[k];
 }
 
-Trainer::Trainer(LearnSpec spec, bool fast) : spec_(std::move(spec)), fast_(fast) {}
-Trainer::Trainer(Trainer&&) noexcept = default;
-Trainer& Trainer::operator=(Trainer&&) noexcept = default;
-Trainer::~Trainer() = default;
+JeTrainer::JeTrainer(LearnSpec spec, bool fast) : spec_(std::move(spec)), fast_(fast) {}
+JeTrainer::JeTrainer(JeTrainer&&) noexcept = default;
+JeTrainer& JeTrainer::operator=(JeTrainer&&) noexcept = default;
+JeTrainer::~JeTrainer() = default;
 
-Trainer Trainer::reference(LearnSpec spec) {
-  Trainer t(std::move(spec));
+JeTrainer JeTrainer::reference(LearnSpec spec) {
+  JeTrainer t(std::move(spec));
   t.reference_ = true;
   return t;
 }
 
-Trainer Trainer::limited(LearnSpec spec, bool fast, batch::Path limit) {
-  Trainer t(std::move(spec), fast);
+JeTrainer JeTrainer::limited(LearnSpec spec, bool fast, batch::Path limit) {
+  JeTrainer t(std::move(spec), fast);
   t.limit_ = limit;
   return t;
 }
 
-void Trainer::prepare(const Network& net, const PatternData& patterns) {
+void JeTrainer::check(const Network&, const PatternData& patterns) const {
+  if (auto* o = std::get_if<RpropOptions>(&spec_.options)) check_rprop_block_size(*o, patterns.count);
+}
+
+void JeTrainer::prepare(const Network& net, const PatternData& patterns) {
   const size_t n = static_cast<size_t>(net.parameter_count());
   if (slope_.size() != n) {
     // SNNS creates units and links with all learning state 0.
@@ -145,7 +149,7 @@ void Trainer::prepare(const Network& net, const PatternData& patterns) {
   if (auto* o = std::get_if<RpropOptions>(&spec_.options)) check_rprop_block_size(*o, patterns.count);
 }
 
-float Trainer::train_cycle(Network& net, NetState& state, const PatternData& patterns) {
+float JeTrainer::train_cycle(Network& net, NetState& state, const PatternData& patterns) {
   prepare(net, patterns);
   float e = std::visit(
       [&](const auto& o) {
@@ -161,7 +165,7 @@ float Trainer::train_cycle(Network& net, NetState& state, const PatternData& pat
 }
 
 // Sections 5.3/5.4: per pattern forward, slopes into slope_, context update.
-float Trainer::gradient(const Network& net, NetState& state, const PatternData& patterns, bool quickprop,
+float JeTrainer::gradient(const Network& net, NetState& state, const PatternData& patterns, bool quickprop,
                         float dmax, float teacher) {
   if (!reference_ && BatchGradient::applies(net)) {
     if (!batch_)
@@ -212,7 +216,7 @@ float Trainer::gradient(const Network& net, NetState& state, const PatternData& 
   return error;
 }
 
-float Trainer::cycle_rprop(Network& net, NetState& state, const PatternData& patterns, const RpropOptions& o) {
+float JeTrainer::cycle_rprop(Network& net, NetState& state, const PatternData& patterns, const RpropOptions& o) {
   const float delta_max = o.delta_max == 0.0f ? 2.0f : o.delta_max;
   float delta0 = o.delta0 == 0.0f ? 0.001f : o.delta0;
   if (delta0 > delta_max) delta0 = delta_max;
@@ -239,7 +243,7 @@ float Trainer::cycle_rprop(Network& net, NetState& state, const PatternData& pat
   return error;
 }
 
-float Trainer::cycle_quickprop(Network& net, NetState& state, const PatternData& patterns,
+float JeTrainer::cycle_quickprop(Network& net, NetState& state, const PatternData& patterns,
                                const QuickpropOptions& o) {
   if (needs_init_) {
     std::fill(slope_.begin(), slope_.end(), 0.0f);
@@ -336,19 +340,19 @@ float online_cycle(Network& net, NetState& state, const PatternData& patterns, c
 
 }  // namespace
 
-float Trainer::cycle_bp(Network& net, NetState& state, const PatternData& patterns, const BpOptions& o) {
+float JeTrainer::cycle_bp(Network& net, NetState& state, const PatternData& patterns, const BpOptions& o) {
   return online_cycle(net, state, patterns, {o.eta, 0.0f, 0.0f, o.dmax, false}, spec_.teacher_forcing(), previous_change_, acc_,
                       saved_);
 }
 
-float Trainer::cycle_momentum(Network& net, NetState& state, const PatternData& patterns,
+float JeTrainer::cycle_momentum(Network& net, NetState& state, const PatternData& patterns,
                               const MomentumOptions& o) {
   if (needs_init_) std::fill(previous_change_.begin(), previous_change_.end(), 0.0f);
   return online_cycle(net, state, patterns, {o.eta, o.mu, o.flat_spot, o.dmax, true}, spec_.teacher_forcing(), previous_change_,
                       acc_, saved_);
 }
 
-float Trainer::test(const Network& net, NetState& state, const PatternData& patterns) {
+float JeTrainer::test(const Network& net, NetState& state, const PatternData& patterns) {
   prepare(net, patterns);
   const float dmax = spec_.test_tolerance();
   reset_contexts(net, state);

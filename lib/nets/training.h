@@ -7,6 +7,7 @@
 #include <variant>
 #include <vector>
 
+#include "lib/nets/learning_function.h"
 #include "lib/nets/network.h"
 #include "lib/nets/pattern_data.h"
 
@@ -92,29 +93,40 @@ inline float rprop_step(float value, float& g, float& s, float& delta, float lam
 // Quickprop's per-parameter update (ELMAN.md §6.3); returns the new value.
 float quickprop_step(float value, float& g, float& p, float& s, const QuickpropOptions& options, float shfac);
 
-// One trainer = one SNNS session's learning function: it keeps the learning
-// state between cycles and SNNS's "needs initialisation" flags.
-class Trainer {
+// One trainer = one SNNS session's JE_ learning function: it keeps the
+// learning state between cycles and SNNS's "needs initialisation" flags.
+// The JE_ functions present the patterns in file order whatever the order
+// given (SNNS prepares a shuffled order for them and ignores it).
+class JeTrainer : public LearningFunction {
  public:
   // fast: JE_Rprop and JE_Quickprop on Elman nets use reordered sums
   // (batch_gradient.h; not bit-identical to SNNS).
-  explicit Trainer(LearnSpec spec, bool fast = false);
-  Trainer(Trainer&&) noexcept;
-  Trainer& operator=(Trainer&&) noexcept;
-  ~Trainer();
+  explicit JeTrainer(LearnSpec spec, bool fast = false);
+  JeTrainer(JeTrainer&&) noexcept;
+  JeTrainer& operator=(JeTrainer&&) noexcept;
+  ~JeTrainer() override;
   // Always the plain per-pattern loop of ELMAN.md (what the batched exact
   // engine must agree with bit for bit); for checking.
-  static Trainer reference(LearnSpec spec);
+  static JeTrainer reference(LearnSpec spec);
   // The batched engine with its executors up to `limit` only (batch_plan.h),
   // for checking each of them against reference().
-  static Trainer limited(LearnSpec spec, bool fast, batch::Path limit);
+  static JeTrainer limited(LearnSpec spec, bool fast, batch::Path limit);
 
   // One trainNet(): one cycle over all patterns in file order. Returns SSE.
   float train_cycle(Network& net, NetState& state, const PatternData& patterns);
   // One testNet() (ELMAN.md §7). Returns SSE. Clears the init flags as SNNS does.
   float test(const Network& net, NetState& state, const PatternData& patterns);
+
+  const char* name() const override { return spec_.name(); }
+  float train_cycle(Network& net, NetState& state, const PatternData& patterns, const std::vector<int>&) override {
+    return train_cycle(net, state, patterns);
+  }
+  float test(const Network& net, NetState& state, const PatternData& patterns, const std::vector<int>&) override {
+    return test(net, state, patterns);
+  }
+  void check(const Network& net, const PatternData& patterns) const override;
   // What initNet() does to the flags: the next cycle re-initialises.
-  void network_initialised() { needs_init_ = true; }
+  void network_initialised() override { needs_init_ = true; }
 
   const LearnSpec& spec() const { return spec_; }
 
@@ -139,7 +151,7 @@ class Trainer {
   std::vector<float> slope_, previous_change_, update_value_, previous_slope_;
   std::vector<float> acc_, saved_;
   // The gradient of JE_Rprop/JE_Quickprop for Elman nets; it runs a thread of
-  // its own, so a Trainer is moved, never copied.
+  // its own, so a JeTrainer is moved, never copied.
   std::unique_ptr<BatchGradient> batch_;
   std::optional<batch::Path> limit_;       // for batch_, when limited()
 };

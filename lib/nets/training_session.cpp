@@ -14,8 +14,8 @@ std::string log_cells(const Errors& e) { return g9(e.sse) + "\t" + g9(e.mse) + "
 
 }  // namespace
 
-TrainingOutcome run_training(Trainer& trainer, Network net, NetState state, const PatternData& train,
-                             const TrainingSessionOptions& options, SessionObserver& observer) {
+TrainingOutcome run_training(LearningFunction& function, Network net, NetState state, const PatternData& train,
+                             const TrainingSessionOptions& options, PatternOrder& order, SessionObserver& observer) {
   if (options.cycles < 0) throw std::invalid_argument("the number of cycles must not be negative");
   if (options.test_interval < 1) throw std::invalid_argument("the test interval must be at least 1");
   if (options.keep_best && !options.test) throw std::invalid_argument("keeping the best net needs a test set");
@@ -25,7 +25,7 @@ TrainingOutcome run_training(Trainer& trainer, Network net, NetState state, cons
   outcome.log = std::string("cycle\tSSE\tMSE\tSSEPU") + (options.test ? "\ttest_SSE\ttest_MSE\ttest_SSEPU" : "") + "\n";
   double best_sse = std::numeric_limits<double>::infinity();
   for (int cycle = 1; cycle <= options.cycles; ++cycle) {
-    outcome.last = Errors::of(trainer.train_cycle(net, state, train), train.count, outputs);
+    outcome.last = Errors::of(function.train_cycle(net, state, train, order.next(train)), train.count, outputs);
     outcome.cycles_done = cycle;
     outcome.log += std::to_string(cycle) + "\t" + log_cells(outcome.last);
     if (options.save_every > 0 && cycle % options.save_every == 0) observer.checkpoint(cycle, net, state);
@@ -35,7 +35,7 @@ TrainingOutcome run_training(Trainer& trainer, Network net, NetState state, cons
       // The net as trained this cycle, before the test moves its contexts.
       std::optional<NetSnapshot> tested;
       if (options.keep_best) tested = NetSnapshot{net, state};
-      const Errors t = Errors::of(trainer.test(net, state, *options.test), options.test->count, outputs);
+      const Errors t = Errors::of(function.test(net, state, *options.test, order.next(*options.test)), options.test->count, outputs);
       outcome.log += "\t" + log_cells(t);
       if (options.keep_best && t.sse < best_sse) {
         best_sse = t.sse;

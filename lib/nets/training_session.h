@@ -7,7 +7,9 @@
 #include <optional>
 #include <string>
 
+#include "lib/nets/learning_function.h"
 #include "lib/nets/network.h"
+#include "lib/nets/pattern_order.h"
 #include "lib/nets/training.h"
 
 namespace nets {
@@ -49,7 +51,9 @@ struct TrainingOutcome {
 
 // Throws std::invalid_argument for negative cycles, a test interval below 1,
 // keep_best without a test set or a negative save_every.
-TrainingOutcome run_training(Trainer& trainer, Network net, NetState state, const PatternData& train,
-                             const TrainingSessionOptions& options, SessionObserver& observer);
+// Each trainNet() and testNet() takes its pattern order from `order`, as
+// SNNS prepares one per call (drawing from the generator when shuffling).
+TrainingOutcome run_training(LearningFunction& function, Network net, NetState state, const PatternData& train,
+                             const TrainingSessionOptions& options, PatternOrder& order, SessionObserver& observer);
 
 }  // namespace nets

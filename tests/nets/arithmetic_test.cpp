@@ -193,7 +193,7 @@ TEST(Training, ContextsResetEveryCycleAndUpdatedSequentially) {
   Network net = Network::from_file(tiny_elman(), "tiny");
   NetState state = net.loaded_state();
   PatternData p = patterns({1.0f, 0.5f}, {0.2f, 0.8f});
-  Trainer tester(LearnSpec::from_snns("JE_Rprop", {}));
+  JeTrainer tester(LearnSpec::from_snns("JE_Rprop", {}));
   // Manual reference: two patterns, context from i_act 0.3.
   float ctx = 0.3f, sse = 0.0f;
   for (int k = 0; k < 2; ++k) {
@@ -213,7 +213,7 @@ TEST(Training, TestBeforeTrainingDisablesRprop) {
   Network net = Network::from_file(tiny_elman(), "tiny");
   NetState state = net.loaded_state();
   PatternData p = patterns({1.0f, 0.5f}, {0.2f, 0.8f});
-  Trainer trainer(LearnSpec::from_snns("JE_Rprop", {0.1f, 50.0f, 0.0f, 1.0f}));
+  JeTrainer trainer(LearnSpec::from_snns("JE_Rprop", {0.1f, 50.0f, 0.0f, 1.0f}));
   trainer.test(net, state, p);
   std::vector<float> before = net.weight;
   float e1 = trainer.train_cycle(net, state, p);
@@ -234,10 +234,10 @@ TEST(Training, JordanTeacherForcingReachesContexts) {
   Network net = Network::from_file(f, "jordan");
   NetState state = net.loaded_state();
   PatternData p = patterns({1.0f}, {0.625f});
-  Trainer forced(LearnSpec::from_snns("JE_BP", {0.0f, 0.0f, 0.0f}));
+  JeTrainer forced(LearnSpec::from_snns("JE_BP", {0.0f, 0.0f, 0.0f}));
   forced.train_cycle(net, state, p);
   EXPECT_EQ(state.act[3], 0.625f);
-  Trainer free_running(LearnSpec::from_snns("JE_BP", {0.0f, 0.0f, 1.0f}));
+  JeTrainer free_running(LearnSpec::from_snns("JE_BP", {0.0f, 0.0f, 1.0f}));
   free_running.train_cycle(net, state, p);
   EXPECT_EQ(state.act[3], state.out[2]);
 }

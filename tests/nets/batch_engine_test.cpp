@@ -31,8 +31,8 @@ void expect_same(const std::string& function, const std::vector<float>& params, 
   PatternData data = random_patterns(patterns, 3, 2, 11);
   Network ref_net = net;
   NetState ref_state = state;
-  Trainer batch(LearnSpec::from_snns(function, params));
-  Trainer reference = Trainer::reference(LearnSpec::from_snns(function, params));
+  JeTrainer batch(LearnSpec::from_snns(function, params));
+  JeTrainer reference = JeTrainer::reference(LearnSpec::from_snns(function, params));
   for (int cycle = 1; cycle <= 15; ++cycle) {
     const float a = batch.train_cycle(net, state, data);
     const float b = reference.train_cycle(ref_net, ref_state, data);
@@ -57,7 +57,7 @@ TEST(BatchEngine, FastModeStaysCloseToExact) {
   Network fast_net = net;
   NetState fast_state = state;
   auto spec = LearnSpec::from_snns("JE_Rprop", {0.01f, 1.0f, 0.0f, 0.0f});
-  Trainer exact(spec), fast(spec, true);
+  JeTrainer exact(spec), fast(spec, true);
   float e = 0, f = 0;
   for (int cycle = 1; cycle <= 30; ++cycle) {
     e = exact.train_cycle(net, state, data);

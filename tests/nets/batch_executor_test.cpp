@@ -66,8 +66,8 @@ const Learning kQuickprop{"JE_Quickprop", {0.05f, 1.75f, 0.0001f, 0.1f, 1.0f}, t
 void expect_like_reference(Case c, const Learning& l, bool fast, Path limit, Path expected) {
   ASSERT_EQ(path_taken(c, fast, limit, l.quickprop, l.dmax), expected);
   Case ref = c;
-  Trainer engine = Trainer::limited(LearnSpec::from_snns(l.function, l.params), fast, limit);
-  Trainer reference = Trainer::reference(LearnSpec::from_snns(l.function, l.params));
+  JeTrainer engine = JeTrainer::limited(LearnSpec::from_snns(l.function, l.params), fast, limit);
+  JeTrainer reference = JeTrainer::reference(LearnSpec::from_snns(l.function, l.params));
   float a = 0, b = 0;
   for (int cycle = 1; cycle <= 12; ++cycle) {
     a = engine.train_cycle(c.net, c.state, c.data);

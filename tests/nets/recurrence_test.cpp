@@ -60,8 +60,8 @@ void expect_same_run(const Shape& shape, const std::string& function, const std:
   PatternData data = random_recurrence_patterns(patterns, shape.inputs, shape.outputs, 13);
   Network ref_net = net;
   NetState ref_state = state;
-  Trainer batch(LearnSpec::from_snns(function, params));
-  Trainer reference = Trainer::reference(LearnSpec::from_snns(function, params));
+  JeTrainer batch(LearnSpec::from_snns(function, params));
+  JeTrainer reference = JeTrainer::reference(LearnSpec::from_snns(function, params));
   for (int cycle = 1; cycle <= (diverges ? 20 : 12); ++cycle) {
     const float a = batch.train_cycle(net, state, data);
     const float b = reference.train_cycle(ref_net, ref_state, data);
@@ -108,7 +108,7 @@ void expect_fast_close(const Shape& shape, const std::string& function, const st
   Network fast_net = net;
   NetState fast_state = state;
   auto spec = LearnSpec::from_snns(function, params);
-  Trainer exact(spec), fast(spec, true);
+  JeTrainer exact(spec), fast(spec, true);
   float e = 0, f = 0;
   for (int cycle = 1; cycle <= 40; ++cycle) {
     e = exact.train_cycle(net, state, data);

@@ -35,7 +35,7 @@ TEST(Reference, EightRpropSseAndWeights) {
   Eight e = load_eight();
   Network net = e.loaded.net;
   NetState state = net.loaded_state();
-  Trainer trainer(LearnSpec::from_snns("JE_Rprop", {0.1f, 50.0f, 0.0f, 1.0f}));
+  JeTrainer trainer(LearnSpec::from_snns("JE_Rprop", {0.1f, 50.0f, 0.0f, 1.0f}));
   std::map<int, std::string> expected{{1, "4.52254963"}, {2, "4.38072586"}, {3, "3.91150904"}, {5, "3.54763079"},
                                       {10, "1.99071479"}, {20, "0.452389777"}, {100, "0.139811233"}};
   for (int cycle = 1; cycle <= 100; ++cycle) {
@@ -63,7 +63,7 @@ TEST(Reference, EightRpropWeightDecay) {
   REQUIRE_SHARED();
   Eight e = load_eight();
   NetState state = e.loaded.net.loaded_state();
-  Trainer trainer(LearnSpec::from_snns("JE_Rprop", {0.1f, 50.0f, 4.0f, 1.0f}));
+  JeTrainer trainer(LearnSpec::from_snns("JE_Rprop", {0.1f, 50.0f, 4.0f, 1.0f}));
   float sse = 0;
   for (int cycle = 1; cycle <= 20; ++cycle) {
     sse = trainer.train_cycle(e.loaded.net, state, e.patterns);
@@ -95,7 +95,7 @@ TEST(Reference, FastModeStaysClose) {
   Network exact_net = e.loaded.net, fast_net = e.loaded.net;
   NetState exact_state = exact_net.loaded_state(), fast_state = fast_net.loaded_state();
   LearnSpec spec = LearnSpec::from_snns("JE_Rprop", {0.1f, 50.0f, 0.0f, 1.0f});
-  Trainer exact(spec), fast(spec, true);
+  JeTrainer exact(spec), fast(spec, true);
   // The first cycle has the same weights: only summation order and activation approximations differ.
   float e1 = exact.train_cycle(exact_net, exact_state, e.patterns);
   float f1 = fast.train_cycle(fast_net, fast_state, e.patterns);

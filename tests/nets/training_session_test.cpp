@@ -1,5 +1,5 @@
 // run_training: the per-cycle loop of elman-train against a loop written out
-// here with the same Trainer calls: the log, the tested cycles, the best net,
+// here with the same JeTrainer calls: the log, the tested cycles, the best net,
 // the checkpoints and a stop between two cycles.
 #include "lib/nets/training_session.h"
 
@@ -35,6 +35,10 @@ Workload workload() {
 
 LearnSpec rprop() { return LearnSpec::from_snns("JE_Rprop", {0.05f, 10.0f, 0.0f, 1.0f}); }
 
+// The JE_ functions take the patterns in file order whatever the order.
+Drand48 session_random;
+PatternOrder session_file_order({}, session_random);
+
 struct Recorder : SessionObserver {
   std::vector<int> checkpoints;
   std::vector<std::vector<float>> checkpoint_weights;
@@ -54,11 +58,11 @@ TEST(TrainingSession, MatchesTheLoopWrittenOut) {
   options.test_interval = 5;
   options.keep_best = true;
   options.save_every = 4;
-  Trainer trainer(rprop());
+  JeTrainer trainer(rprop());
   Recorder recorder;
-  const TrainingOutcome outcome = run_training(trainer, s.net, s.state, s.train, options, recorder);
+  const TrainingOutcome outcome = run_training(trainer, s.net, s.state, s.train, options, session_file_order, recorder);
 
-  Trainer by_hand(rprop());
+  JeTrainer by_hand(rprop());
   Network net = s.net;
   NetState state = s.state;
   double best_sse = 1e300;
@@ -100,10 +104,10 @@ TEST(TrainingSession, StopsAfterTheCycleTheObserverSays) {
   Workload s = workload();
   TrainingSessionOptions options;
   options.cycles = 100;
-  Trainer trainer(rprop());
+  JeTrainer trainer(rprop());
   Recorder recorder;
   recorder.stop_at = 3;
-  const TrainingOutcome outcome = run_training(trainer, s.net, s.state, s.train, options, recorder);
+  const TrainingOutcome outcome = run_training(trainer, s.net, s.state, s.train, options, session_file_order, recorder);
   EXPECT_TRUE(outcome.stopped);
   EXPECT_EQ(outcome.cycles_done, 3);
   EXPECT_EQ(std::count(outcome.log.begin(), outcome.log.end(), '\n'), 4);
@@ -112,16 +116,16 @@ TEST(TrainingSession, StopsAfterTheCycleTheObserverSays) {
 TEST(TrainingSession, ZeroCyclesKeepTheStartingNetAndBadOptionsAreRefused) {
   Workload s = workload();
   TrainingSessionOptions options;
-  Trainer trainer(rprop());
+  JeTrainer trainer(rprop());
   Recorder recorder;
-  const TrainingOutcome outcome = run_training(trainer, s.net, s.state, s.train, options, recorder);
+  const TrainingOutcome outcome = run_training(trainer, s.net, s.state, s.train, options, session_file_order, recorder);
   EXPECT_EQ(outcome.final.net.weight, s.net.weight);
   EXPECT_EQ(outcome.log, "cycle\tSSE\tMSE\tSSEPU\n");
   options.keep_best = true;
-  EXPECT_THROW(run_training(trainer, s.net, s.state, s.train, options, recorder), std::invalid_argument);
+  EXPECT_THROW(run_training(trainer, s.net, s.state, s.train, options, session_file_order, recorder), std::invalid_argument);
   options.keep_best = false;
   options.test_interval = 0;
-  EXPECT_THROW(run_training(trainer, s.net, s.state, s.train, options, recorder), std::invalid_argument);
+  EXPECT_THROW(run_training(trainer, s.net, s.state, s.train, options, session_file_order, recorder), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,4 +1,6 @@
-// elman-test: SNNS's testNet() and saveResult() for an Elman/Jordan net.
+// snns-test (also built as elman-test): SNNS's testNet() and saveResult()
+// for any net we support (feed-forward, Elman, Jordan).
+#include <ctime>
 #include <iostream>
 #include <optional>
 
@@ -9,7 +11,8 @@
 #include "lib/cli/tool.h"
 #include "lib/nets/files.h"
 #include "lib/nets/order.h"
-#include "lib/nets/training.h"
+#include "lib/nets/learning_function.h"
+#include "lib/nets/pattern_order.h"
 
 namespace {
 
@@ -28,12 +31,20 @@ void run(const po::variables_map& vm) {
   if (vm.count("context-act"))
     for (int c : net.contexts) net.initial_act[c] = vm["context-act"].as<float>();
 
-  // testNet() with the test function of a JE_ learning function: only its
-  // error tolerance matters (none for JE_Rprop).
-  LearnSpec spec = LearnSpec::from_snns(vm["learn-func"].as<std::string>(), vm["learn-params"].as<std::vector<float>>());
-  Trainer tester(spec);
+  // testNet() with the test function of the learning function (the file's
+  // unless one is set): its error tolerance is what matters.
+  const std::string learn_name =
+      vm.count("learn-func") ? vm["learn-func"].as<std::string>() : loaded.file.learning_function;
+  std::unique_ptr<LearningFunction> tester =
+      make_learning_function(learn_name, vm["learn-params"].as<std::vector<float>>());
+  tester->check(net, patterns);
+  Drand48 random(vm.count("seed") ? vm["seed"].as<long>() : static_cast<long>(std::time(nullptr)));
+  PatternOrderOptions order_options;
+  order_options.shuffle = vm.count("shuffle") != 0;
+  PatternOrder order(order_options, random);
   NetState state = net.loaded_state();
-  Errors e = Errors::of(tester.test(net, state, patterns), patterns.count, static_cast<int>(net.outputs.size()));
+  Errors e = Errors::of(tester->test(net, state, patterns, order.next(patterns)), patterns.count,
+                        static_cast<int>(net.outputs.size()));
   if (vm.count("res") || vm.count("outputs")) {
     // saveResult continues from the file's state, or from the state the test left.
     if (!vm.count("res-after-test")) state = net.loaded_state();
@@ -75,14 +86,20 @@ int main(int argc, char** argv) {
        "result file's range, %.9g ('-' for stdout)")
       ("append", "append to the result file (with a new header, as SNNS)")
       ("context-act", po::value<float>(), "reset contexts to this activation instead of the file's act column")
-      ("learn-func", po::value<std::string>()->default_value("JE_Rprop"), "use the test function of this JE_ function")
+      ("learn-func", po::value<std::string>(), "use the test function of this learning function (default: the net file's)")
       ("learn-params", po::value<std::vector<float>>()->multitoken()->composing()->default_value({}, ""),
-       "its parameters (the tolerance matters: JE_BP p2, JE_BP_Momentum/JE_Quickprop p4)");
+       "its parameters (the tolerance matters: e.g. JE_BP p2, JE_BP_Momentum/JE_Quickprop p4)")
+      ("shuffle", "test in a random pattern order, as after setShuffle(TRUE) (the order of the error sum)")
+      ("seed", po::value<long>(), "random seed for --shuffle, as setSeed(S) (default: the clock)");
+  // One program under two names (elman-test is its earlier one).
+  const std::string name = cli::program_name(argv[0], "snns-test");
+  const std::string usage = name + " --net FILE --patterns FILE [--res FILE|-] [options]";
   cli::ToolInfo info{
-      "elman-test", "elman-test --net FILE --patterns FILE [--res FILE|-] [options]",
-      "Tests an Elman or Jordan net as SNNS's testNet() does (contexts reset to their initial activation, the "
-      "act column of the file unless --context-act, teacher forcing) and prints SSE MSE SSEPU as batchman's "
-      "print does. With --res it writes the result file as saveResult does: JE_Order once per pattern, "
-      "continuing from the file's context state (or, with --res-after-test, from the state the test left)."};
+      name.c_str(), usage.c_str(),
+      "Tests an SNNS net (feed-forward, Elman or Jordan) as SNNS's testNet() does (for Elman and Jordan nets: "
+      "contexts reset to their initial activation, the act column of the file unless --context-act, teacher "
+      "forcing) and prints SSE MSE SSEPU as batchman's print does. With --res it writes the result file as "
+      "saveResult does: the net's update function once per pattern, continuing from the file's state (or, "
+      "with --res-after-test, from the state the test left)."};
   return cli::run_tool(info, argc, argv, options, {}, run);
 }

@@ -1,6 +1,7 @@
-// elman-train: trains an Elman/Jordan net with SNNS's JE_ learning functions,
-// as a batchman script of loadNet, setLearnFunc, [initNet], trainNet() per
-// cycle, testNet() on a validation set would.
+// snns-train (also built as elman-train): trains any net we support (feed-
+// forward, Elman, Jordan) with SNNS's learning functions, as a batchman
+// script of loadNet, setLearnFunc, setShuffle, setSeed, [initNet], trainNet()
+// per cycle, testNet() on a validation set would.
 #include <unistd.h>
 
 #include <chrono>
@@ -18,6 +19,8 @@
 #include "lib/nets/files.h"
 #include "lib/nets/init.h"
 #include "lib/nets/order.h"
+#include "lib/nets/learning_function.h"
+#include "lib/nets/pattern_order.h"
 #include "lib/nets/training.h"
 #include "lib/nets/training_session.h"
 
@@ -89,8 +92,6 @@ class SessionHooks : public SessionObserver {
 };
 
 void run(const po::variables_map& vm) {
-  const std::string learn_name = vm["learn-func"].as<std::string>();
-  const std::vector<float> learn_params = vm["learn-params"].as<std::vector<float>>();
   const int cycles = vm["cycles"].as<int>();
   if (cycles < 0) throw cli::UsageError("--cycles must not be negative");
   const bool has_test = vm.count("test") != 0;
@@ -103,12 +104,10 @@ void run(const po::variables_map& vm) {
   const int save_every = vm["save-every"].as<int>();
   if (save_every < 0) throw cli::UsageError("--save-every must not be negative");
   if (save_every > 0 && !vm.count("save-pattern")) throw cli::UsageError("--save-every needs --save-pattern");
-  if (vm.count("init-func") && vm["init-func"].as<std::string>() != "JE_Weights")
-    throw std::runtime_error("init function not supported: " + vm["init-func"].as<std::string>() +
-                             " (JE_Weights is)");
   if (vm.count("init-params") && !vm.count("init-func")) throw cli::UsageError("--init-params needs --init-func");
   if (vm.count("init-net") && !vm.count("init-func")) throw cli::UsageError("--init-net needs --init-func");
-  if (vm.count("seed") && !vm.count("init-func")) throw cli::UsageError("--seed needs --init-func");
+  if (vm.count("seed") && !vm.count("init-func") && !vm.count("shuffle"))
+    throw cli::UsageError("--seed needs --init-func or --shuffle");
 
   // The trained net goes to stdout unless -o says otherwise or another
   // output (log, result files) already uses stdout.
@@ -119,38 +118,49 @@ void run(const po::variables_map& vm) {
   const std::string output = vm.count("output") ? vm["output"].as<std::string>() : (to_stdout ? "" : "-");
 
   // Everything is read and checked before anything is written.
-  LearnSpec spec = LearnSpec::from_snns(learn_name, learn_params);
   cli::InputText net_input = cli::read_input(vm["net"].as<std::string>());
   LoadedNet loaded = load_net(net_input.text, net_input.name);
-  loaded.file.learning_function = spec.name();
-  loaded.file.update_function = "JE_Order";
+  // As after loadNet: the file's learning function unless one is set.
+  const std::string learn_name =
+      vm.count("learn-func") ? vm["learn-func"].as<std::string>() : loaded.file.learning_function;
+  LearningSetup setup;
+  setup.fast = vm.count("fast") != 0;
+  std::unique_ptr<LearningFunction> learning =
+      make_learning_function(learn_name, vm["learn-params"].as<std::vector<float>>(), setup);
+  loaded.file.learning_function = learning->name();
+  if (!loaded.net.contexts.empty()) loaded.file.update_function = "JE_Order";
   cli::InputText pattern_input = cli::read_input(vm["patterns"].as<std::string>());
   PatternData train = load_patterns(pattern_input.text, pattern_input.name);
   check_fits(loaded.net, train, pattern_input.name);
+  learning->check(loaded.net, train);
   PatternData test;
   if (has_test) {
     cli::InputText test_input = cli::read_input(vm["test"].as<std::string>());
     test = load_patterns(test_input.text, test_input.name);
     check_fits(loaded.net, test, test_input.name);
-  }
-  if (auto* o = std::get_if<RpropOptions>(&spec.options)) {
-    check_rprop_block_size(*o, train.count);
-    if (has_test) check_rprop_block_size(*o, test.count);
+    learning->check(loaded.net, test);
   }
   std::optional<JeWeightsOptions> init;
-  if (vm.count("init-func"))
+  if (vm.count("init-func")) {
+    if (vm["init-func"].as<std::string>() != "JE_Weights")
+      throw std::runtime_error("init function not supported: " + vm["init-func"].as<std::string>() +
+                               " (JE_Weights is)");
     init = JeWeightsOptions::from_snns(vm.count("init-params") ? vm["init-params"].as<std::vector<float>>()
                                                                : std::vector<float>{});
+  }
 
+  // One generator for the whole run, as setSeed(S) seeds SNNS's: the init
+  // function draws from it first, then every shuffled pattern order. Without
+  // a seed SNNS seeds from the clock.
+  Drand48 random(vm.count("seed") ? vm["seed"].as<long>() : static_cast<long>(std::time(nullptr)));
+  PatternOrderOptions order_options;
+  order_options.shuffle = vm.count("shuffle") != 0;
+  PatternOrder order(order_options, random);
   Network net = loaded.net;
   NetState state = net.loaded_state();
-  Trainer trainer(spec, vm.count("fast") != 0);
   if (init) {
-    // Like setSeed(n); without a seed SNNS seeds from the clock.
-    const long seed = vm.count("seed") ? vm["seed"].as<long>() : static_cast<long>(std::time(nullptr));
-    Drand48 random(seed);
     je_weights(net, state, *init, random);
-    trainer.network_initialised();
+    learning->network_initialised();
   }
   // Files written before the end, named if training is interrupted.
   std::vector<std::string> kept;
@@ -169,7 +179,7 @@ void run(const po::variables_map& vm) {
   const TrainingOutcome outcome = [&] {  // interrupts stop cleanly during training only
     SessionHooks hooks(loaded, vm.count("save-pattern") ? vm["save-pattern"].as<std::string>() : "", kept,
                        isatty(2) && !vm.count("quiet"), cycles);
-    TrainingOutcome o = run_training(trainer, net, state, train, session, hooks);
+    TrainingOutcome o = run_training(*learning, net, state, train, session, order, hooks);
     hooks.clear_progress();
     stop_signal = hooks.stop.signal_number();
     return o;
@@ -197,6 +207,14 @@ void run(const po::variables_map& vm) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // One program under two names: elman-train is what the Elman tools were
+  // called before they trained every net; its command lines stay valid.
+  const std::string name = cli::program_name(argv[0], "snns-train");
+  const std::string learn_help = "learning function, SNNS's name (default: the net file's): " + [] {
+    std::string list;
+    for (const std::string& n : learning_function_names()) list += (list.empty() ? "" : ", ") + n;
+    return list;
+  }();
   po::options_description options("Options");
   options.add_options()
       ("net", po::value<std::string>()->required(), "the net to train (.net, '-' for stdin)")
@@ -204,12 +222,13 @@ int main(int argc, char** argv) {
       ("test", po::value<std::string>(), "validation patterns, tested as SNNS's testNet()")
       ("test-interval", po::value<int>()->default_value(1), "test every K cycles (and after the last)")
       ("keep", po::value<std::string>()->default_value("last"), "net to write with -o: last, or best (lowest test SSE)")
-      ("learn-func", po::value<std::string>()->required(), "JE_Rprop, JE_BP, JE_BP_Momentum or JE_Quickprop")
+      ("learn-func", po::value<std::string>(), learn_help.c_str())
       ("learn-params", po::value<std::vector<float>>()->multitoken()->composing()->default_value({}, ""),
        "SNNS's positional parameters (unset ones are 0, as in batchman)")
+      ("shuffle", "present the patterns in a new random order every cycle, as setShuffle(TRUE)")
       ("init-func", po::value<std::string>(), "JE_Weights: initialise before training (else the file's weights)")
       ("init-params", po::value<std::vector<float>>()->multitoken()->composing(), "JE_Weights' 5 parameters: min max self other act")
-      ("seed", po::value<long>(), "random seed, as setSeed(S) (default: the clock)")
+      ("seed", po::value<long>(), "random seed, as setSeed(S), for the init function and the shuffled order (default: the clock)")
       ("init-net", po::value<std::string>(), "write the net right after initialisation")
       ("cycles", po::value<int>()->required(), "number of trainNet() cycles")
       ("fast", "faster, not bit-identical to SNNS (see below)")
@@ -220,11 +239,12 @@ int main(int argc, char** argv) {
       ("res", po::value<std::string>(), "after training, the training set's result file (as saveResult)")
       ("test-res", po::value<std::string>(), "after the final test, the test set's result file")
       ("quiet", "no summary or progress on stderr");
+  const std::string usage = name + " --net FILE --patterns FILE [--learn-func NAME] --cycles N [options]";
   cli::ToolInfo info{
-      "elman-train", "elman-train --net FILE --patterns FILE --learn-func NAME --cycles N [options]",
-      "Trains an Elman or Jordan net with SNNS 4.3's JE_ learning functions, reproducing SNNS's per-cycle "
-      "errors and weights bit for bit. Without --init-func training starts from the file's weights, as SNNS "
-      "after loadNet without initNet.",
+      name.c_str(), usage.c_str(),
+      "Trains an SNNS net (feed-forward, Elman or Jordan) with SNNS 4.3's learning functions, reproducing "
+      "SNNS's per-cycle errors and weights bit for bit. Without --init-func training starts from the file's "
+      "weights, as SNNS after loadNet without initNet.",
       "The log has the columns cycle SSE MSE SSEPU (and test_SSE test_MSE test_SSEPU on tested cycles), values\n"
       "as %.9g. Result files include inputs and teaching outputs, as saveResult(FILE, 1, PAT, TRUE, TRUE).\n"
       "--res continues from the state the last cycle left, --test-res from the state the final test left,\n"
@@ -233,7 +253,7 @@ int main(int argc, char** argv) {
       "with AVX-512 a hidden Act_TanH layer uses a rational approximation of tanh (error under 1e-6), so\n"
       "errors and weights differ in the last bits and trajectories drift apart slowly (final errors stay\n"
       "close: on the paper's workload, 1000 cycles, within 0.1%). It applies to JE_Rprop and JE_Quickprop on\n"
-      "Elman nets; JE_BP, JE_BP_Momentum (online) and Jordan nets always run exact.\n"
+      "Elman nets; the other functions and Jordan nets always run exact.\n"
       "The exact mode is bit-identical to SNNS and already runs batched over a second thread.\n"
       "SIGINT or SIGTERM stops training after the current cycle: the checkpoints and --init-net already\n"
       "written are kept (and named on stderr), the other outputs are not written, and the tool ends by the\n"
