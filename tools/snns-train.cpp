@@ -128,7 +128,8 @@ void run(const po::variables_map& vm) {
   std::unique_ptr<LearningFunction> learning =
       make_learning_function(learn_name, vm["learn-params"].as<std::vector<float>>(), setup);
   loaded.file.learning_function = learning->name();
-  if (!loaded.net.contexts.empty()) loaded.file.update_function = "JE_Order";
+  if (vm.count("update-func")) loaded.file.update_function = vm["update-func"].as<std::string>();
+  else if (!loaded.net.contexts.empty()) loaded.file.update_function = "JE_Order";
   cli::InputText pattern_input = cli::read_input(vm["patterns"].as<std::string>());
   PatternData train = load_patterns(pattern_input.text, pattern_input.name);
   check_fits(loaded.net, train, pattern_input.name);
@@ -225,6 +226,8 @@ int main(int argc, char** argv) {
       ("learn-func", po::value<std::string>(), learn_help.c_str())
       ("learn-params", po::value<std::vector<float>>()->multitoken()->composing()->default_value({}, ""),
        "SNNS's positional parameters (unset ones are 0, as in batchman)")
+      ("update-func", po::value<std::string>(), "update function for result files, SNNS's name (default: the net "
+       "file's; JE_Order for Elman and Jordan nets)")
       ("shuffle", "present the patterns in a new random order every cycle, as setShuffle(TRUE)")
       ("init-func", po::value<std::string>(), "JE_Weights: initialise before training (else the file's weights)")
       ("init-params", po::value<std::vector<float>>()->multitoken()->composing(), "JE_Weights' 5 parameters: min max self other act")

@@ -1,5 +1,6 @@
-// Every case in shared/golden/train, run through the tools with the case's
-// settings, against what SNNS 4.3 wrote.
+// Every case in shared/golden/train (Elman/Jordan) and golden/train-ff
+// (feed-forward), run through the tools with the case's settings, against
+// what SNNS 4.3 wrote.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -57,14 +58,13 @@ std::string g(const std::string& text) {
   return buffer;
 }
 
-class GoldenTrain : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(GoldenTrain, ToolsReproduceSnns) {
-  REQUIRE_SHARED();
-  const std::string dir = shared_path("golden/train/" + GetParam());
+// Runs the case in `dir` as its run.bat does (tool: elman-train for the
+// Elman cases, which must keep working under that name, snns-train for the
+// others) and compares every printed error, saved net and result file.
+void check_training_case(const std::string& dir, const std::string& tool) {
   auto kv = read_case(dir);
   const std::string out = test_support::temp_dir();
-  std::string cmd = tool_path("elman-train") + " --quiet --net " + dir + "/start.net --patterns " + dir + "/" +
+  std::string cmd = tool_path(tool) + " --quiet --net " + dir + "/start.net --patterns " + dir + "/" +
                     kv["train"] + " --learn-func " + kv["learn_func"] + " --learn-params " + spaces(kv["learn_params"]) +
                     " --cycles " + kv["cycles"] + " --save-every 1 --save-pattern " + out + "/trained_%d.net --log " +
                     out + "/log.tsv --res " + out + "/train.res -o " + out + "/final.net";
@@ -72,8 +72,11 @@ TEST_P(GoldenTrain, ToolsReproduceSnns) {
   if (has_test)
     cmd += " --test " + dir + "/" + kv["test"] + " --test-interval " + kv["cycles"] + " --test-res " + out + "/test.res";
   if (kv.count("init_func"))
-    cmd += " --init-func " + kv["init_func"] + " --init-params " + spaces(kv["init_params"]) + " --seed " + kv["seed"] +
-           " --init-net " + out + "/init.net";
+    cmd += " --init-func " + kv["init_func"] + " --init-params " + spaces(kv["init_params"]) + " --init-net " + out +
+           "/init.net";
+  if (kv["shuffle"] == "on") cmd += " --shuffle";
+  if (kv.count("seed")) cmd += " --seed " + kv["seed"];
+  if (kv.count("update_func") && kv["update_func"] != "JE_Order") cmd += " --update-func " + kv["update_func"];
   auto result = run(cmd);
   ASSERT_EQ(result.exit_code, 0) << result.err;
 
@@ -109,6 +112,33 @@ TEST_P(GoldenTrain, ToolsReproduceSnns) {
     EXPECT_EQ(without_timestamps(read_file(out + "/test.res")), without_timestamps(read_file(dir + "/test.res")));
   }
 }
+
+class GoldenTrain : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GoldenTrain, ToolsReproduceSnns) {
+  REQUIRE_SHARED();
+  check_training_case(shared_path("golden/train/" + GetParam()), "elman-train");
+}
+
+// Not named GoldenTrain*: the portable (valgrind) run filters on that name
+// for the Elman engine's vector paths, which these nets do not take.
+class FeedForwardGolden : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FeedForwardGolden, SnnsTrainReproducesSnns) {
+  REQUIRE_SHARED();
+  check_training_case(shared_path("golden/train-ff/" + GetParam()), "snns-train");
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, FeedForwardGolden,
+                         ::testing::Values("xor-bp", "xor-bp-shuffle", "encoder-momentum", "letters-rprop",
+                                           "letters-wd", "encoder-quickprop", "patmat-batch", "xor-scg",
+                                           "mlp4-rprop", "short-perc"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '-') c = '_';
+                           return n;
+                         });
 
 // The benchmark's workload (issue: --fast within 1% of exact's final MSE):
 // the paper-init case's net, patterns and settings, 1000 cycles.
