@@ -2,10 +2,48 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "formats/number_text.h"
 
 namespace nets {
+namespace {
+
+// An input unit visited by an update function: its act stays what the
+// pattern gave it, only its output is computed.
+void update_input(const Network& net, NetState& state, int u) { state.out[u] = output(net.out_func[u], state.act[u]); }
+
+void visit(const Network& net, NetState& state, int u) {
+  if (net.kind[u] == Kind::Input)
+    update_input(net, state, u);
+  else
+    update_unit(net, state, u);
+}
+
+void je_update(const Network& net, NetState& st, std::vector<float>& next_context) {
+  for (int u : net.inputs) update_input(net, st, u);
+  for (int u : net.hidden) update_unit(net, st, u);
+  for (int u : net.outputs) update_unit(net, st, u);
+  for (size_t k = 0; k < net.contexts.size(); ++k) {
+    const int c = net.contexts[k];
+    next_context[k] = activation(net.act_func[c], net_input(net, st.out, c), net.bias[c]);
+  }
+  for (size_t k = 0; k < net.contexts.size(); ++k) {
+    const int c = net.contexts[k];
+    st.act[c] = next_context[k];
+    st.out[c] = output(net.out_func[c], st.act[c]);
+  }
+}
+
+void set_inputs(const Network& net, NetState& state, const float* inputs) {
+  for (size_t k = 0; k < net.inputs.size(); ++k) state.act[net.inputs[k]] = inputs[k];
+}
+
+void get_outputs(const Network& net, const NetState& state, float* outputs) {
+  for (size_t k = 0; k < net.outputs.size(); ++k) outputs[k] = state.out[net.outputs[k]];
+}
+
+}  // namespace
 
 JeOrderState je_order_start(const Network& net, std::optional<float> context_act) {
   JeOrderState s = je_order_continue(net, net.loaded_state());
@@ -25,28 +63,92 @@ JeOrderState je_order_continue(const Network& net, NetState state) {
 }
 
 void je_order_step(const Network& net, JeOrderState& state, const float* inputs, float* outputs) {
-  NetState& st = state.units;
-  for (size_t k = 0; k < net.inputs.size(); ++k) {
-    const int u = net.inputs[k];
-    st.act[u] = inputs[k];
-    st.out[u] = output(net.out_func[u], inputs[k]);
-  }
-  for (int u : net.hidden) update_unit(net, st, u);
-  for (int u : net.outputs) update_unit(net, st, u);
-  for (size_t k = 0; k < net.contexts.size(); ++k) {
-    const int c = net.contexts[k];
-    state.next_context[k] = activation(net.act_func[c], net_input(net, st.out, c), net.bias[c]);
-  }
-  for (size_t k = 0; k < net.contexts.size(); ++k) {
-    const int c = net.contexts[k];
-    st.act[c] = state.next_context[k];
-    st.out[c] = output(net.out_func[c], st.act[c]);
-  }
-  for (size_t k = 0; k < net.outputs.size(); ++k) outputs[k] = st.out[net.outputs[k]];
+  set_inputs(net, state.units, inputs);
+  je_update(net, state.units, state.next_context);
+  get_outputs(net, state.units, outputs);
 }
 
-snns::ResultFile result_file(const Network& net, JeOrderState& state, const PatternData& patterns,
-                             const ResultOptions& options) {
+namespace {
+
+struct NamedUpdate {
+  const char* name;
+  UpdateFunction::Kind kind;
+};
+
+constexpr NamedUpdate kUpdateFunctions[] = {
+    {"Topological_Order", UpdateFunction::TopologicalOrder},
+    {"Serial_Order", UpdateFunction::SerialOrder},
+    {"Random_Order", UpdateFunction::RandomOrder},
+    {"Random_Permutation", UpdateFunction::RandomPermutation},
+    {"JE_Order", UpdateFunction::JeOrder},
+};
+
+}  // namespace
+
+UpdateFunction UpdateFunction::from_snns(const std::string& name) {
+  for (const NamedUpdate& f : kUpdateFunctions)
+    if (name == f.name) return {f.kind};
+  std::string known;
+  for (const NamedUpdate& f : kUpdateFunctions) known += (known.empty() ? "" : ", ") + std::string(f.name);
+  throw std::runtime_error("unknown update function '" + name + "' (known: " + known + ")");
+}
+
+const char* UpdateFunction::name() const {
+  for (const NamedUpdate& f : kUpdateFunctions)
+    if (kind == f.kind) return f.name;
+  return "";
+}
+
+std::vector<std::string> update_function_names() {
+  std::vector<std::string> names;
+  for (const NamedUpdate& f : kUpdateFunctions) names.emplace_back(f.name);
+  return names;
+}
+
+NetUpdate::NetUpdate(const Network& net, UpdateFunction function) : function_(function) {
+  if (function.kind == UpdateFunction::TopologicalOrder && !net.contexts.empty())
+    throw std::runtime_error(
+        "Topological_Order: the net has context units, whose loops SNNS's feed-forward sort refuses (use JE_Order)");
+  next_context_.resize(net.contexts.size());
+}
+
+std::vector<int> snns_unit_permutation(int units, Drand48& random) {
+  const long n = units + 1;  // the units and the end marker in front
+  std::vector<int> slots(static_cast<size_t>(n));
+  slots[0] = -1;
+  for (int u = 0; u < units; ++u) slots[static_cast<size_t>(u) + 1] = u;
+  for (long i = 0; i < n; ++i) {
+    const long a = random.lrand48() % n;
+    const long b = random.lrand48() % n;
+    std::swap(slots[static_cast<size_t>(a)], slots[static_cast<size_t>(b)]);
+  }
+  std::vector<int> order;
+  for (size_t k = 1; k < slots.size() && slots[k] != -1; ++k) order.push_back(slots[k]);
+  return order;
+}
+
+void NetUpdate::step(const Network& net, NetState& state, const float* inputs, float* outputs, Drand48& random) {
+  set_inputs(net, state, inputs);
+  switch (function_.kind) {
+    case UpdateFunction::TopologicalOrder:
+      // For a net without contexts this is JE_Order's pass: the same lists.
+    case UpdateFunction::JeOrder: je_update(net, state, next_context_); break;
+    case UpdateFunction::SerialOrder:
+      for (int u = 0; u < net.unit_count; ++u) visit(net, state, u);
+      break;
+    case UpdateFunction::RandomOrder:
+      for (int k = 0; k < net.unit_count; ++k) visit(net, state, static_cast<int>(random.lrand48() % net.unit_count));
+      break;
+    case UpdateFunction::RandomPermutation:
+      if (!permutation_) permutation_ = snns_unit_permutation(net.unit_count, random);
+      for (int u : *permutation_) visit(net, state, u);
+      break;
+  }
+  get_outputs(net, state, outputs);
+}
+
+snns::ResultFile result_file(const Network& net, NetUpdate& update, NetState& state, const PatternData& patterns,
+                             const ResultOptions& options, Drand48& random) {
   const int end = options.end == 0 ? patterns.count : options.end;
   if (options.start < 1 || end > patterns.count || end < options.start)
     throw std::runtime_error("invalid pattern range " + std::to_string(options.start) + ".." + std::to_string(end) +
@@ -68,10 +170,17 @@ snns::ResultFile result_file(const Network& net, JeOrderState& state, const Patt
     if (options.include_input) block.input.assign(in, in + patterns.inputs);
     if (options.include_target) block.target.assign(target, target + patterns.outputs);
     block.output.resize(net.outputs.size());
-    je_order_step(net, state, in, block.output.data());
+    update.step(net, state, in, block.output.data(), random);
     file.blocks.push_back(std::move(block));
   }
   return file;
+}
+
+snns::ResultFile result_file(const Network& net, JeOrderState& state, const PatternData& patterns,
+                             const ResultOptions& options) {
+  NetUpdate update(net, {UpdateFunction::JeOrder});
+  Drand48 unused;  // JE_Order draws nothing
+  return result_file(net, update, state.units, patterns, options, unused);
 }
 
 std::string outputs_tsv(const snns::ResultFile& result) {
