@@ -7,7 +7,7 @@
 // Seeding: SNNS's Randomize_Weights and JE_Weights seed the C library's
 // generator from the clock the first time they run if setSeed was never
 // called; Random_Weights_Perc does not seed at all (it draws from glibc's
-// unseeded state, which is Drand48(0x1234ABCD)). Here the caller owns the
+// unseeded state, X = 0, which no seed gives). Here the caller owns the
 // generator and its seed.
 #include <string>
 #include <variant>
