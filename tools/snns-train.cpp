@@ -10,19 +10,12 @@
 #include <iostream>
 #include <optional>
 
-#include "formats/number_text.h"
-#include "formats/result_file.h"
-#include "formats/timestamp.h"
 #include "lib/cli/interrupt.h"
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
 #include "lib/nets/files.h"
-#include "lib/nets/init.h"
-#include "lib/nets/order.h"
 #include "lib/nets/learning_function.h"
-#include "lib/nets/pattern_order.h"
-#include "lib/nets/training.h"
-#include "lib/nets/training_session.h"
+#include "lib/nets/training_run.h"
 
 namespace {
 
@@ -35,13 +28,6 @@ std::string checkpoint_name(const std::string& pattern, int cycle) {
   int n = std::snprintf(buffer, sizeof buffer, pattern.c_str(), cycle);
   if (n < 0 || static_cast<size_t>(n) >= sizeof buffer) throw cli::UsageError("bad --save-pattern");
   return buffer;
-}
-
-std::string result_text(const Network& net, const NetState& state, const PatternData& patterns) {
-  JeOrderState order = je_order_continue(net, state);
-  ResultOptions options;
-  options.include_input = options.include_target = true;
-  return snns::write_result_file(result_file(net, order, patterns, options), snns::generated_at_now());
 }
 
 std::string stopped_message(int signal_number, int cycle, int cycles, const std::vector<std::string>& kept) {
@@ -57,12 +43,12 @@ std::string stopped_message(int signal_number, int cycle, int cycles, const std:
 // (the final outputs would describe an unfinished run, so none is written).
 class SessionHooks : public SessionObserver {
  public:
-  SessionHooks(const LoadedNet& loaded, std::string pattern, std::vector<std::string>& kept, bool progress, int cycles)
-      : loaded_(loaded), pattern_(std::move(pattern)), kept_(kept), progress_(progress), cycles_(cycles) {}
+  SessionHooks(const TrainingRun& run, std::string pattern, std::vector<std::string>& kept, bool progress, int cycles)
+      : run_(run), pattern_(std::move(pattern)), kept_(kept), progress_(progress), cycles_(cycles) {}
 
   void checkpoint(int cycle, const Network& net, const NetState& state) override {
     kept_.push_back(checkpoint_name(pattern_, cycle));
-    cli::write_output(kept_.back(), net_text(loaded_, net, state));
+    cli::write_output(kept_.back(), run_.net_text(net, state));
   }
 
   bool stop_after(int cycle, const Errors& train) override {
@@ -82,7 +68,7 @@ class SessionHooks : public SessionObserver {
   cli::StopOnInterrupt stop;
 
  private:
-  const LoadedNet& loaded_;
+  const TrainingRun& run_;
   std::string pattern_;
   std::vector<std::string>& kept_;
   bool progress_;
@@ -118,91 +104,66 @@ void run(const po::variables_map& vm) {
   const std::string output = vm.count("output") ? vm["output"].as<std::string>() : (to_stdout ? "" : "-");
 
   // Everything is read and checked before anything is written.
+  TrainingRunOptions o;
+  if (vm.count("learn-func")) o.learn_func = vm["learn-func"].as<std::string>();
+  o.learn_params = vm["learn-params"].as<std::vector<float>>();
+  o.setup.fast = vm.count("fast") != 0;
+  if (vm.count("update-func")) o.update_func = vm["update-func"].as<std::string>();
+  o.shuffle = vm.count("shuffle") != 0;
+  // Without a seed SNNS seeds from the clock.
+  o.seed = vm.count("seed") ? vm["seed"].as<long>() : static_cast<long>(std::time(nullptr));
+  if (vm.count("init-func"))
+    o.init = InitSpec::from_snns(vm["init-func"].as<std::string>(), vm.count("init-params")
+                                                                       ? vm["init-params"].as<std::vector<float>>()
+                                                                       : std::vector<float>{});
+  o.session.cycles = cycles;
+  o.session.test_interval = test_interval;
+  o.session.keep_best = keep == "best";
+  o.session.save_every = save_every;
+  o.train_result = vm.count("res") != 0;
+  o.test_result = vm.count("test-res") != 0;
+  TrainingRunInputs in;
   cli::InputText net_input = cli::read_input(vm["net"].as<std::string>());
-  LoadedNet loaded = load_net(net_input.text, net_input.name);
-  // As after loadNet: the file's learning function unless one is set.
-  const std::string learn_name =
-      vm.count("learn-func") ? vm["learn-func"].as<std::string>() : loaded.file.learning_function;
-  LearningSetup setup;
-  setup.fast = vm.count("fast") != 0;
-  std::unique_ptr<LearningFunction> learning =
-      make_learning_function(learn_name, vm["learn-params"].as<std::vector<float>>(), setup);
-  loaded.file.learning_function = learning->name();
-  if (vm.count("update-func")) loaded.file.update_function = vm["update-func"].as<std::string>();
-  else if (!loaded.net.contexts.empty()) loaded.file.update_function = "JE_Order";
+  in.net = load_net(net_input.text, net_input.name);
   cli::InputText pattern_input = cli::read_input(vm["patterns"].as<std::string>());
-  PatternData train = load_patterns(pattern_input.text, pattern_input.name);
-  check_fits(loaded.net, train, pattern_input.name);
-  learning->check(loaded.net, train);
-  PatternData test;
+  in.train = load_patterns(pattern_input.text, pattern_input.name);
+  in.train_name = pattern_input.name;
   if (has_test) {
     cli::InputText test_input = cli::read_input(vm["test"].as<std::string>());
-    test = load_patterns(test_input.text, test_input.name);
-    check_fits(loaded.net, test, test_input.name);
-    learning->check(loaded.net, test);
+    in.test = load_patterns(test_input.text, test_input.name);
+    in.test_name = test_input.name;
   }
-  std::optional<JeWeightsOptions> init;
-  if (vm.count("init-func")) {
-    if (vm["init-func"].as<std::string>() != "JE_Weights")
-      throw std::runtime_error("init function not supported: " + vm["init-func"].as<std::string>() +
-                               " (JE_Weights is)");
-    init = JeWeightsOptions::from_snns(vm.count("init-params") ? vm["init-params"].as<std::vector<float>>()
-                                                               : std::vector<float>{});
-  }
+  TrainingRun run(std::move(in), o);
 
-  // One generator for the whole run, as setSeed(S) seeds SNNS's: the init
-  // function draws from it first, then every shuffled pattern order. Without
-  // a seed SNNS seeds from the clock.
-  Drand48 random(vm.count("seed") ? vm["seed"].as<long>() : static_cast<long>(std::time(nullptr)));
-  PatternOrderOptions order_options;
-  order_options.shuffle = vm.count("shuffle") != 0;
-  PatternOrder order(order_options, random);
-  Network net = loaded.net;
-  NetState state = net.loaded_state();
-  if (init) {
-    je_weights(net, state, *init, random);
-    learning->network_initialised();
-  }
   // Files written before the end, named if training is interrupted.
   std::vector<std::string> kept;
-  if (init && vm.count("init-net")) {
+  if (o.init && vm.count("init-net")) {
     kept.push_back(vm["init-net"].as<std::string>());
-    cli::write_output(kept.back(), net_text(loaded, net, state));
+    cli::write_output(kept.back(), run.net_text(run.start().net, run.start().state));
   }
-
-  TrainingSessionOptions session;
-  session.cycles = cycles;
-  session.test = has_test ? &test : nullptr;
-  session.test_interval = test_interval;
-  session.keep_best = keep == "best";
-  session.save_every = save_every;
   int stop_signal = 0;
-  const TrainingOutcome outcome = [&] {  // interrupts stop cleanly during training only
-    SessionHooks hooks(loaded, vm.count("save-pattern") ? vm["save-pattern"].as<std::string>() : "", kept,
+  const TrainingRunOutcome outcome = [&] {  // interrupts stop cleanly during training only
+    SessionHooks hooks(run, vm.count("save-pattern") ? vm["save-pattern"].as<std::string>() : "", kept,
                        isatty(2) && !vm.count("quiet"), cycles);
-    TrainingOutcome o = run_training(*learning, net, state, train, session, order, hooks);
+    TrainingRunOutcome r = run.train(hooks);
     hooks.clear_progress();
     stop_signal = hooks.stop.signal_number();
-    return o;
+    return r;
   }();
-  if (outcome.stopped)
-    throw cli::Interrupted(stop_signal, stopped_message(stop_signal, outcome.cycles_done, cycles, kept));
+  const TrainingOutcome& t = outcome.training;
+  if (t.stopped) throw cli::Interrupted(stop_signal, stopped_message(stop_signal, t.cycles_done, cycles, kept));
 
-  const NetSnapshot& final = outcome.final;
-  if (outcome.after_test && vm.count("test-res"))
-    cli::write_output(vm["test-res"].as<std::string>(), result_text(final.net, *outcome.after_test, test));
-  // saveResult continues from the state the last cycle left (ELMAN.md §8).
-  if (vm.count("res")) cli::write_output(vm["res"].as<std::string>(), result_text(final.net, final.state, train));
-  if (vm.count("log")) cli::write_output(vm["log"].as<std::string>(), outcome.log);
+  if (outcome.test_result) cli::write_output(vm["test-res"].as<std::string>(), *outcome.test_result);
+  if (outcome.train_result) cli::write_output(vm["res"].as<std::string>(), *outcome.train_result);
+  if (vm.count("log")) cli::write_output(vm["log"].as<std::string>(), t.log);
   if (!output.empty()) {
-    if (keep == "best" && !outcome.best)
+    if (keep == "best" && !t.best)
       throw std::runtime_error("--keep best: no tested cycle had a finite test SSE; no net written");
-    const NetSnapshot& kept_net = keep == "best" ? *outcome.best : final;
-    cli::write_output(output, net_text(loaded, kept_net.net, kept_net.state));
+    const NetSnapshot& kept_net = keep == "best" ? *t.best : t.final;
+    cli::write_output(output, run.net_text(kept_net.net, kept_net.state));
   }
   if (!vm.count("quiet") && cycles > 0)
-    std::fprintf(stderr, "cycle %d: SSE %g MSE %g SSEPU %g\n", cycles, outcome.last.sse, outcome.last.mse,
-                 outcome.last.ssepu);
+    std::fprintf(stderr, "cycle %d: SSE %g MSE %g SSEPU %g\n", cycles, t.last.sse, t.last.mse, t.last.ssepu);
 }
 
 }  // namespace
@@ -214,6 +175,11 @@ int main(int argc, char** argv) {
   const std::string learn_help = "learning function, SNNS's name (default: the net file's): " + [] {
     std::string list;
     for (const std::string& n : learning_function_names()) list += (list.empty() ? "" : ", ") + n;
+    return list;
+  }();
+  const std::string init_help = "initialise before training, as initNet() (else the file's weights): " + [] {
+    std::string list;
+    for (const std::string& n : init_function_names()) list += (list.empty() ? "" : ", ") + n;
     return list;
   }();
   po::options_description options("Options");
@@ -229,8 +195,9 @@ int main(int argc, char** argv) {
       ("update-func", po::value<std::string>(), "update function for result files, SNNS's name (default: the net "
        "file's; JE_Order for Elman and Jordan nets)")
       ("shuffle", "present the patterns in a new random order every cycle, as setShuffle(TRUE)")
-      ("init-func", po::value<std::string>(), "JE_Weights: initialise before training (else the file's weights)")
-      ("init-params", po::value<std::vector<float>>()->multitoken()->composing(), "JE_Weights' 5 parameters: min max self other act")
+      ("init-func", po::value<std::string>(), init_help.c_str())
+      ("init-params", po::value<std::vector<float>>()->multitoken()->composing(),
+       "its parameters, e.g. JE_Weights' 5: min max self other act; Randomize_Weights' 2: min max")
       ("seed", po::value<long>(), "random seed, as setSeed(S), for the init function and the shuffled order (default: the clock)")
       ("init-net", po::value<std::string>(), "write the net right after initialisation")
       ("cycles", po::value<int>()->required(), "number of trainNet() cycles")

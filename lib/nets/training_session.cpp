@@ -30,7 +30,10 @@ TrainingOutcome run_training(LearningFunction& function, Network net, NetState s
     outcome.log += std::to_string(cycle) + "\t" + log_cells(outcome.last);
     if (options.save_every > 0 && cycle % options.save_every == 0) observer.checkpoint(cycle, net, state);
     const bool last_cycle = cycle == options.cycles;
-    if (last_cycle) outcome.final = {net, state};
+    if (last_cycle) {
+      outcome.final = {net, state};
+      observer.last_cycle_trained(net, state);
+    }
     if (options.test && (cycle % options.test_interval == 0 || last_cycle)) {
       // The net as trained this cycle, before the test moves its contexts.
       std::optional<NetSnapshot> tested;

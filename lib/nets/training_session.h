@@ -33,6 +33,8 @@ class SessionObserver {
   virtual ~SessionObserver() = default;
   // Every save_every cycles, after the cycle's training.
   virtual void checkpoint(int /*cycle*/, const Network& /*net*/, const NetState& /*state*/) {}
+  // After the last cycle's training, before its test.
+  virtual void last_cycle_trained(const Network& /*net*/, const NetState& /*state*/) {}
   // After each cycle (its test included): true ends the run there.
   virtual bool stop_after(int /*cycle*/, const Errors& /*train*/) { return false; }
 };
