@@ -47,10 +47,10 @@ void je_order_step(const Network& net, JeOrderState& state, const float* inputs,
 
 snns::ResultFile result_file(const Network& net, JeOrderState& state, const PatternData& patterns,
                              const ResultOptions& options) {
-  const int end = options.end == 0 ? patterns.count : options.end;
-  if (options.start < 1 || end > patterns.count || end < options.start)
+  const int end = options.end == 0 ? patterns.pattern_count() : options.end;
+  if (options.start < 1 || end > patterns.pattern_count() || end < options.start)
     throw std::runtime_error("invalid pattern range " + std::to_string(options.start) + ".." + std::to_string(end) +
-                             " for " + std::to_string(patterns.count) + " patterns");
+                             " for " + std::to_string(patterns.pattern_count()) + " patterns");
   snns::ResultFile file;
   file.input_units = file.output_units = 0;
   // SNNS counts special input and output units twice in the header (FORMATS.md §3.5).
@@ -60,9 +60,11 @@ snns::ResultFile result_file(const Network& net, JeOrderState& state, const Patt
   file.end_pattern = end;
   file.include_input = options.include_input;
   file.include_target = options.include_target;
-  for (int p = options.start - 1; p < end; ++p) {
+  // Every sub-pattern of the patterns start..end, numbered as in the file.
+  for (int p = patterns.first_sub_pattern(options.start - 1); p < patterns.first_sub_pattern(end); ++p) {
     snns::ResultBlock block;
-    block.pattern = p + 1;
+    block.pattern = patterns.pattern_number(p);
+    block.subpattern = patterns.sub_pattern_number(p);
     const float* in = patterns.input_of(p);
     const float* target = patterns.target_of(p);
     if (options.include_input) block.input.assign(in, in + patterns.inputs);

@@ -28,15 +28,17 @@ JeOrderState je_order_continue(const Network& net, NetState state);
 void je_order_step(const Network& net, JeOrderState& state, const float* inputs, float* outputs);
 
 struct ResultOptions {
+  // Patterns (PatternData::patterns, batchman's PAT), not sub-patterns: the
+  // file has a block for every sub-pattern of each.
   int start = 1;  // 1-based first pattern
   int end = 0;    // 1-based last pattern; 0 = the last one
   bool include_input = false;
   bool include_target = false;
 };
 
-// What saveResult writes: JE_Order once per pattern from start to end,
-// continuing from `state` (which it advances). Throws std::runtime_error for
-// a bad range.
+// What saveResult writes: JE_Order once per sub-pattern of the patterns
+// from start to end, continuing from `state` (which it advances). Throws
+// std::runtime_error for a bad range.
 snns::ResultFile result_file(const Network& net, JeOrderState& state, const PatternData& patterns,
                              const ResultOptions& options);
 
