@@ -50,7 +50,7 @@ void run(const po::variables_map& vm) {
     if (!vm.count("res-after-test")) state = net.loaded_state();
     ResultOptions options;
     options.start = vm["start"].as<int>();
-    options.end = vm.count("end") ? vm["end"].as<int>() : patterns.count;
+    options.end = vm.count("end") ? vm["end"].as<int>() : 0;  // 0: the last pattern
     options.include_input = vm.count("include-input") != 0;
     options.include_target = vm.count("include-target") != 0;
     JeOrderState order = je_order_continue(net, state);

@@ -94,15 +94,18 @@ class NetUpdate {
 std::vector<int> snns_unit_permutation(int units, Drand48& random);
 
 struct ResultOptions {
+  // Patterns (PatternData::patterns, batchman's PAT), not sub-patterns: the
+  // file has a block for every sub-pattern of each.
   int start = 1;  // 1-based first pattern
   int end = 0;    // 1-based last pattern; 0 = the last one
   bool include_input = false;
   bool include_target = false;
 };
 
-// What saveResult writes: one update per pattern from start to end, in file
-// order, continuing from `state` (which it advances). Nothing is reset
-// before the first pattern. Throws std::runtime_error for a bad range.
+// What saveResult writes: one update per sub-pattern of the patterns from
+// start to end, in file order, continuing from `state` (which it advances).
+// Nothing is reset before the first pattern. Throws std::runtime_error for
+// a bad range.
 snns::ResultFile result_file(const Network& net, NetUpdate& update, NetState& state, const PatternData& patterns,
                              const ResultOptions& options, Drand48& random);
 // The same with JE_Order (which draws nothing).
