@@ -4,6 +4,9 @@
 #include <stdexcept>
 #include <utility>
 
+#include "lib/nets/quickprop.h"
+#include "lib/nets/rprop.h"
+#include "lib/nets/scg.h"
 #include "lib/nets/training.h"
 
 namespace nets {
@@ -24,6 +27,9 @@ const std::vector<std::pair<std::string, Factory>>& learning_functions() {
       {"JE_BP", je_function},
       {"JE_BP_Momentum", je_function},
       {"JE_Quickprop", je_function},
+      {"Rprop", [](const std::string&, const std::vector<float>& p, const LearningSetup&) { return make_rprop(p); }},
+      {"Quickprop", [](const std::string&, const std::vector<float>& p, const LearningSetup&) { return make_quickprop(p); }},
+      {"SCG", [](const std::string&, const std::vector<float>& p, const LearningSetup&) { return make_scg(p); }},
   };
   return functions;
 }
