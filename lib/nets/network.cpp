@@ -204,23 +204,83 @@ NetState Network::loaded_state() const {
 
 void Network::store(const NetState& state, snns::NetworkFile& file) const {
   // A net stored into another file's layout would write past its units or
-  // under the wrong links; the shape is checked, link by link.
-  bool same = static_cast<int>(file.units.size()) == unit_count;
+  // under the wrong links: every unit must come from the file, and its links
+  // must be the file unit's links in their order, some perhaps pruned.
+  const int file_units = static_cast<int>(file.units.size());
+  auto origin = [&](int u) { return file_unit.empty() ? u : file_unit[u]; };
+  // Pruning also marks and unmarks units special (si, so).
+  auto role = [&](int u) {
+    switch (kind[u]) {
+      case Kind::Input: return special[u] ? snns::UnitRole::SpecialInput : snns::UnitRole::Input;
+      case Kind::Output: return special[u] ? snns::UnitRole::SpecialOutput : snns::UnitRole::Output;
+      case Kind::Context: return snns::UnitRole::SpecialHidden;
+      case Kind::Hidden: break;
+    }
+    return snns::UnitRole::Hidden;
+  };
+  bool same = file_unit.empty() ? file_units == unit_count : static_cast<int>(file_unit.size()) == unit_count;
+  for (int u = 0; same && u < unit_count; ++u) same = origin(u) < file_units && (u == 0 || origin(u) > origin(u - 1));
+  std::vector<snns::Unit> units;
+  units.reserve(static_cast<size_t>(unit_count));
   for (int u = 0; same && u < unit_count; ++u) {
-    const auto& links = file.units[u].links;
-    same = static_cast<int>(links.size()) == link_begin[u + 1] - link_begin[u];
-    for (int l = link_begin[u]; same && l < link_begin[u + 1]; ++l)
-      same = links[l - link_begin[u]].source == link_src[l] + 1;
-  }
-  if (!same) throw std::logic_error("Network::store: the file is not the one this net was made from");
-  for (int u = 0; u < unit_count; ++u) {
-    snns::Unit& unit = file.units[u];
+    snns::Unit unit = file.units[origin(u)];
+    std::vector<snns::Link> links;
+    int l = link_begin[u];
+    for (const snns::Link& link : unit.links) {
+      if (l == link_begin[u + 1] || link.source != origin(link_src[l]) + 1) continue;  // pruned
+      links.push_back(link);
+      links.back().source = link_src[l] + 1;
+      links.back().weight = weight[l];
+      ++l;
+    }
+    same = l == link_begin[u + 1];
+    unit.links = std::move(links);
     unit.act = state.act[u];
     unit.initial_act = initial_act[u];
     unit.bias = bias[u];
-    for (int l = link_begin[u]; l < link_begin[u + 1]; ++l) unit.links[l - link_begin[u]].weight = weight[l];
+    unit.role = role(u);
+    units.push_back(std::move(unit));
+  }
+  if (!same) throw std::logic_error("Network::store: the file is not the one this net was made from");
+  file.units = std::move(units);
+}
+
+void Network::remove_link(int l) {
+  link_src.erase(link_src.begin() + l);
+  weight.erase(weight.begin() + l);
+  for (int u = unit_count; u >= 0 && link_begin[u] > l; --u) --link_begin[u];
+}
+
+void Network::remove_unit(int u) {
+  if (file_unit.empty())
+    for (int k = 0; k < unit_count; ++k) file_unit.push_back(k);
+  std::vector<int> begin{0}, src;
+  std::vector<float> w;
+  for (int v = 0; v < unit_count; ++v) {
+    if (v == u) continue;
+    for (int l = link_begin[v]; l < link_begin[v + 1]; ++l) {
+      if (link_src[l] == u) continue;
+      src.push_back(link_src[l] > u ? link_src[l] - 1 : link_src[l]);
+      w.push_back(weight[l]);
+    }
+    begin.push_back(static_cast<int>(src.size()));
+  }
+  link_begin = std::move(begin);
+  link_src = std::move(src);
+  weight = std::move(w);
+  auto drop = [u](auto& per_unit) { per_unit.erase(per_unit.begin() + u); };
+  drop(kind), drop(special), drop(act_func), drop(out_func), drop(bias), drop(initial_act), drop(file_act),
+      drop(file_unit);
+  --unit_count;
+  for (std::vector<int>* list : {&inputs, &hidden, &outputs, &contexts}) {
+    std::vector<int> kept;
+    for (int v : *list)
+      if (v != u) kept.push_back(v > u ? v - 1 : v);
+    *list = std::move(kept);
   }
 }
+
+void Network::sort_hidden() { hidden = hidden_order(*this); }
 
 void reset_contexts(const Network& net, NetState& state) {
   for (int c : net.contexts) {

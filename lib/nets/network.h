@@ -50,11 +50,24 @@ struct Network {
   // The state right after loading: act from the file, out = outfunc(act).
   NetState loaded_state() const;
 
-  // Writes weights, biases, initial activations and the state's activations
-  // back into `file`, which must be the file this net was made from (or a
-  // copy): same units, same links (std::logic_error otherwise); everything
-  // else is left as it is.
+  // Writes weights, biases, initial activations, unit roles and the state's
+  // activations back into `file`, which must be the file this net was made
+  // from (or a copy; std::logic_error otherwise). Units and links the net
+  // has lost to pruning are dropped from the file and the rest renumbered,
+  // as SNNS saves a pruned net; everything else is left as it is.
   void store(const NetState& state, snns::NetworkFile& file) const;
+
+  // Pruning (BackpropWeightDecay). The file unit (0-based) each unit was made
+  // from; empty: unit u is file unit u, as from_file leaves it.
+  std::vector<int> file_unit;
+  // SNNS's kr_deleteLink: link l goes, the unit's other links keep their order.
+  void remove_link(int l);
+  // SNNS's kr_removeUnit with the unit array compacted after it: hidden unit u
+  // goes with its links in and out, and the units after it move down one.
+  void remove_unit(int u);
+  // After links or units went: `hidden` in topological order again, as SNNS
+  // sorts the net again before the next learn or test call.
+  void sort_hidden();
 };
 
 // Output of unit u from its net input, as SNNS's act and out functions give it.
