@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "lib/nets/backprop.h"
 #include "lib/nets/training.h"
 
 namespace nets {
@@ -24,6 +25,11 @@ const std::vector<std::pair<std::string, Factory>>& learning_functions() {
       {"JE_BP", je_function},
       {"JE_BP_Momentum", je_function},
       {"JE_Quickprop", je_function},
+      {"Std_Backpropagation", [](const auto&, const auto& p, const auto&) { return make_backprop(p); }},
+      {"BackpropMomentum", [](const auto&, const auto& p, const auto&) { return make_backprop_momentum(p); }},
+      {"BackpropWeightDecay", [](const auto&, const auto& p, const auto&) { return make_backprop_weight_decay(p); }},
+      {"BackpropBatch", [](const auto&, const auto& p, const auto&) { return make_backprop_batch(p); }},
+      {"BackpropChunk", [](const auto&, const auto& p, const auto&) { return make_backprop_chunk(p); }},
   };
   return functions;
 }
