@@ -54,8 +54,11 @@ TEST_F(BadInput, PatternSizesNotMatching) {
 }
 
 TEST_F(BadInput, UnknownLearningFunction) {
+  expect_refused("--net " + dir + "/net.net --patterns " + dir + "/ok.pat --learn-func Hebbian",
+                 "learning function not supported: Hebbian");
+  // A feed-forward function on this Elman net.
   expect_refused("--net " + dir + "/net.net --patterns " + dir + "/ok.pat --learn-func Std_Backpropagation",
-                 "learning function not supported: Std_Backpropagation");
+                 "Std_Backpropagation: the net has context units");
 }
 
 TEST_F(BadInput, TooManyParameters) {
