@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "lib/nets/backprop.h"
 #include "lib/nets/quickprop.h"
 #include "lib/nets/rprop.h"
 #include "lib/nets/scg.h"
@@ -20,6 +21,12 @@ std::unique_ptr<LearningFunction> je_function(const std::string& name, const std
   return std::make_unique<JeTrainer>(LearnSpec::from_snns(name, params), setup.fast);
 }
 
+// A function that takes only its parameters.
+template <std::unique_ptr<LearningFunction> (*make)(const std::vector<float>&)>
+std::unique_ptr<LearningFunction> plain(const std::string&, const std::vector<float>& params, const LearningSetup&) {
+  return make(params);
+}
+
 // SNNS's names, in the order --help lists them.
 const std::vector<std::pair<std::string, Factory>>& learning_functions() {
   static const std::vector<std::pair<std::string, Factory>> functions = {
@@ -27,9 +34,14 @@ const std::vector<std::pair<std::string, Factory>>& learning_functions() {
       {"JE_BP", je_function},
       {"JE_BP_Momentum", je_function},
       {"JE_Quickprop", je_function},
-      {"Rprop", [](const std::string&, const std::vector<float>& p, const LearningSetup&) { return make_rprop(p); }},
-      {"Quickprop", [](const std::string&, const std::vector<float>& p, const LearningSetup&) { return make_quickprop(p); }},
-      {"SCG", [](const std::string&, const std::vector<float>& p, const LearningSetup&) { return make_scg(p); }},
+      {"Std_Backpropagation", plain<make_backprop>},
+      {"BackpropMomentum", plain<make_backprop_momentum>},
+      {"BackpropWeightDecay", plain<make_backprop_weight_decay>},
+      {"BackpropBatch", plain<make_backprop_batch>},
+      {"BackpropChunk", plain<make_backprop_chunk>},
+      {"Rprop", plain<make_rprop>},
+      {"Quickprop", plain<make_quickprop>},
+      {"SCG", plain<make_scg>},
   };
   return functions;
 }
