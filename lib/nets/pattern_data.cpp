@@ -1,7 +1,10 @@
 #include "lib/nets/pattern_data.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 
 namespace nets {
@@ -27,10 +30,11 @@ std::vector<int> positions(const std::vector<int>& dims, const Windows& w) {
   return n;
 }
 
+// Saturates at INT_MAX, so an absurd scheme fails the size checks instead of overflowing.
 int product(const std::vector<int>& v) {
-  int p = 1;
-  for (int x : v) p *= x;
-  return p;
+  std::int64_t p = 1;
+  for (int x : v) p = std::min<std::int64_t>(p * x, std::numeric_limits<int>::max());
+  return static_cast<int>(p);
 }
 
 // Appends the values of window number `k` (0-based, last dimension fastest;
@@ -145,6 +149,11 @@ SubPatternOptions SubPatternOptions::from_snns(const std::vector<int>& args) {
   return options;
 }
 
+namespace {
+// 2^28 floats (1 GiB): far beyond any SNNS pattern set, well within memory.
+constexpr std::int64_t kMaxValues = std::int64_t{1} << 28;
+}  // namespace
+
 PatternData PatternData::from_set(const snns::PatternSet& set, const std::string& name,
                                   const SubPatternOptions& options) {
   if (!set.remap_function.empty() && set.remap_function != "None")
@@ -157,8 +166,13 @@ PatternData PatternData::from_set(const snns::PatternSet& set, const std::string
   }
   Windows in, out;
   scheme(set, options, name, in, out);
-  data.inputs = set.input_units * product(in.size);
-  data.outputs = set.output_units * product(out.size);
+  const std::int64_t in_values = static_cast<std::int64_t>(set.input_units) * product(in.size);
+  const std::int64_t out_values = static_cast<std::int64_t>(set.output_units) * product(out.size);
+  if (in_values + out_values > kMaxValues)
+    throw std::runtime_error(name + ": sub-pattern windows " + dims_text(in.size) + " -> " + dims_text(out.size) +
+                             " are too large");
+  data.inputs = static_cast<int>(in_values);
+  data.outputs = static_cast<int>(out_values);
 
   // Classes in SNNS's order; with redistribution, how many chunks an epoch
   // has: enough for the class that needs most (kr_np_ValidateInfo).
@@ -191,6 +205,7 @@ PatternData PatternData::from_set(const snns::PatternSet& set, const std::string
   // Each file pattern cut once; the virtual sequence refers to the cuts.
   std::vector<std::vector<float>> cut_in(physical), cut_out(physical);
   std::vector<int> subs(physical);
+  std::int64_t cut_values = 0;
   for (int p = 0; p < physical; ++p) {
     const snns::Pattern& pattern = set.patterns[p];
     const std::string which = name + ": pattern " + std::to_string(p + 1);
@@ -211,12 +226,24 @@ PatternData PatternData::from_set(const snns::PatternSet& set, const std::string
       throw std::runtime_error(which + ": output window " + dims_text(out.size) + " larger than the pattern " +
                                dims_text(pattern.output_dims));
     subs[p] = product(n_in);
+    // The windows overlap, so the cut can be far larger than the file: a
+    // scheme that would not fit in memory is refused before it is cut.
+    cut_values += static_cast<std::int64_t>(subs[p]) * (static_cast<std::int64_t>(data.inputs) + data.outputs);
+    if (cut_values > kMaxValues)
+      throw std::runtime_error(which + ": the sub-pattern scheme cuts more than " + std::to_string(kMaxValues) +
+                               " values from the set (windows " + dims_text(in.size) + " -> " + dims_text(out.size) +
+                               ")");
     for (int s = 0; s < subs[p]; ++s) {
       append_window(cut_in[p], pattern.input, set.input_units, pattern.input_dims, in, n_in, s);
       append_window(cut_out[p], pattern.output, set.output_units, pattern.output_dims, out, n_out, s);
     }
   }
 
+  std::int64_t sequence_values = 0;
+  for (int p : sequence) sequence_values += static_cast<std::int64_t>(subs[p]) * (data.inputs + data.outputs);
+  if (sequence_values > kMaxValues)
+    throw std::runtime_error(name + ": class redistribution repeats the patterns to more than " +
+                             std::to_string(kMaxValues) + " values");
   data.patterns = static_cast<int>(sequence.size());
   data.first_virtual.assign(physical, -1);
   data.pattern_begin.push_back(0);
