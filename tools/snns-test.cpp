@@ -25,7 +25,9 @@ void run(const po::variables_map& vm) {
   cli::InputText net_input = cli::read_input(vm["net"].as<std::string>());
   LoadedNet loaded = load_net(net_input.text, net_input.name);
   cli::InputText pattern_input = cli::read_input(vm["patterns"].as<std::string>());
-  PatternData patterns = load_patterns(pattern_input.text, pattern_input.name);
+  SubPatternOptions sub_patterns;
+  if (vm.count("sub-pattern")) sub_patterns = SubPatternOptions::from_snns(vm["sub-pattern"].as<std::vector<int>>());
+  PatternData patterns = load_patterns(pattern_input.text, pattern_input.name, sub_patterns);
   check_fits(loaded.net, patterns, pattern_input.name);
   Network net = loaded.net;
   if (vm.count("context-act"))
@@ -38,9 +40,12 @@ void run(const po::variables_map& vm) {
   std::unique_ptr<LearningFunction> tester =
       make_learning_function(learn_name, vm["learn-params"].as<std::vector<float>>());
   tester->check(net, patterns);
+  NetUpdate update(net, update_function_for(net, loaded.file.update_function,
+                                            vm.count("update-func") ? vm["update-func"].as<std::string>() : ""));
   Drand48 random(vm.count("seed") ? vm["seed"].as<long>() : static_cast<long>(std::time(nullptr)));
   PatternOrderOptions order_options;
   order_options.shuffle = vm.count("shuffle") != 0;
+  order_options.sub_shuffle = vm.count("sub-shuffle") != 0;
   PatternOrder order(order_options, random);
   NetState state = net.loaded_state();
   Errors e = Errors::of(tester->test(net, state, patterns, order.next(patterns)), patterns.count,
@@ -53,8 +58,8 @@ void run(const po::variables_map& vm) {
     options.end = vm.count("end") ? vm["end"].as<int>() : 0;  // 0: the last pattern
     options.include_input = vm.count("include-input") != 0;
     options.include_target = vm.count("include-target") != 0;
-    JeOrderState order = je_order_continue(net, state);
-    const snns::ResultFile result = result_file(net, order, patterns, options);
+    order.next(patterns);  // saveResult prepares an order it does not use (drawing where shuffling)
+    const snns::ResultFile result = result_file(net, update, state, patterns, options, random);
     if (vm.count("res")) {
       std::string text = snns::write_result_file(result, snns::generated_at_now());
       if (vm.count("append")) cli::append_output(vm["res"].as<std::string>(), text);
@@ -90,6 +95,11 @@ int main(int argc, char** argv) {
       ("learn-params", po::value<std::vector<float>>()->multitoken()->composing()->default_value({}, ""),
        "its parameters (the tolerance matters: e.g. JE_BP p2, JE_BP_Momentum/JE_Quickprop p4)")
       ("shuffle", "test in a random pattern order, as after setShuffle(TRUE) (the order of the error sum)")
+      ("sub-shuffle", "the sub-patterns of each pattern likewise, as setSubShuffle(TRUE)")
+      ("sub-pattern", po::value<std::vector<int>>()->multitoken()->composing(),
+       "how variable-size patterns are cut, as setSubPattern (see snns-train --help)")
+      ("update-func", po::value<std::string>(), "update function for the result file, SNNS's name (default: the net "
+       "file's; JE_Order for Elman and Jordan nets)")
       ("seed", po::value<long>(), "random seed for --shuffle, as setSeed(S) (default: the clock)");
   // One program under two names (elman-test is its earlier one).
   const std::string name = cli::program_name(argv[0], "snns-test");

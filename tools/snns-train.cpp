@@ -92,8 +92,8 @@ void run(const po::variables_map& vm) {
   if (save_every > 0 && !vm.count("save-pattern")) throw cli::UsageError("--save-every needs --save-pattern");
   if (vm.count("init-params") && !vm.count("init-func")) throw cli::UsageError("--init-params needs --init-func");
   if (vm.count("init-net") && !vm.count("init-func")) throw cli::UsageError("--init-net needs --init-func");
-  if (vm.count("seed") && !vm.count("init-func") && !vm.count("shuffle"))
-    throw cli::UsageError("--seed needs --init-func or --shuffle");
+  if (vm.count("seed") && !vm.count("init-func") && !vm.count("shuffle") && !vm.count("sub-shuffle"))
+    throw cli::UsageError("--seed needs --init-func, --shuffle or --sub-shuffle");
 
   // The trained net goes to stdout unless -o says otherwise or another
   // output (log, result files) already uses stdout.
@@ -110,6 +110,9 @@ void run(const po::variables_map& vm) {
   o.setup.fast = vm.count("fast") != 0;
   if (vm.count("update-func")) o.update_func = vm["update-func"].as<std::string>();
   o.shuffle = vm.count("shuffle") != 0;
+  o.sub_shuffle = vm.count("sub-shuffle") != 0;
+  SubPatternOptions sub_patterns;
+  if (vm.count("sub-pattern")) sub_patterns = SubPatternOptions::from_snns(vm["sub-pattern"].as<std::vector<int>>());
   // Without a seed SNNS seeds from the clock.
   o.seed = vm.count("seed") ? vm["seed"].as<long>() : static_cast<long>(std::time(nullptr));
   if (vm.count("init-func"))
@@ -126,11 +129,11 @@ void run(const po::variables_map& vm) {
   cli::InputText net_input = cli::read_input(vm["net"].as<std::string>());
   in.net = load_net(net_input.text, net_input.name);
   cli::InputText pattern_input = cli::read_input(vm["patterns"].as<std::string>());
-  in.train = load_patterns(pattern_input.text, pattern_input.name);
+  in.train = load_patterns(pattern_input.text, pattern_input.name, sub_patterns);
   in.train_name = pattern_input.name;
   if (has_test) {
     cli::InputText test_input = cli::read_input(vm["test"].as<std::string>());
-    in.test = load_patterns(test_input.text, test_input.name);
+    in.test = load_patterns(test_input.text, test_input.name, sub_patterns);
     in.test_name = test_input.name;
   }
   TrainingRun run(std::move(in), o);
@@ -195,6 +198,11 @@ int main(int argc, char** argv) {
       ("update-func", po::value<std::string>(), "update function for result files, SNNS's name (default: the net "
        "file's; JE_Order for Elman and Jordan nets)")
       ("shuffle", "present the patterns in a new random order every cycle, as setShuffle(TRUE)")
+      ("sub-shuffle", "the sub-patterns of each pattern likewise, as setSubShuffle(TRUE)")
+      ("sub-pattern", po::value<std::vector<int>>()->multitoken()->composing(),
+       "how variable-size patterns are cut, as setSubPattern: input size, input step, output size, output step "
+       "per variable dimension (default: output windows of one position, input windows as much larger as the "
+       "first pattern's input is larger than its output, shifted by one)")
       ("init-func", po::value<std::string>(), init_help.c_str())
       ("init-params", po::value<std::vector<float>>()->multitoken()->composing(),
        "its parameters, e.g. JE_Weights' 5: min max self other act; Randomize_Weights' 2: min max")

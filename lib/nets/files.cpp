@@ -13,8 +13,8 @@ LoadedNet load_net(const std::string& text, const std::string& name) {
   return loaded;
 }
 
-PatternData load_patterns(const std::string& text, const std::string& name) {
-  return PatternData::from_set(snns::read_pattern_file(text, name), name);
+PatternData load_patterns(const std::string& text, const std::string& name, const SubPatternOptions& sub_patterns) {
+  return PatternData::from_set(snns::read_pattern_file(text, name), name, sub_patterns);
 }
 
 std::string net_text(const LoadedNet& loaded, const Network& net, const NetState& state) {

@@ -21,7 +21,8 @@ struct LoadedNet {
 
 // `text` is the file's content, `name` its name for messages.
 LoadedNet load_net(const std::string& text, const std::string& name);
-PatternData load_patterns(const std::string& text, const std::string& name);
+// `sub_patterns`: how variable-size patterns are cut (setSubPattern).
+PatternData load_patterns(const std::string& text, const std::string& name, const SubPatternOptions& sub_patterns = {});
 
 // The net file for `net` in `state`, as SNNS's saveNet writes it.
 std::string net_text(const LoadedNet& loaded, const Network& net, const NetState& state);

@@ -105,6 +105,13 @@ std::vector<std::string> update_function_names() {
   return names;
 }
 
+UpdateFunction update_function_for(const Network& net, const std::string& file_function,
+                                   const std::string& requested) {
+  if (!requested.empty()) return UpdateFunction::from_snns(requested);
+  if (!net.contexts.empty()) return {UpdateFunction::JeOrder};
+  return UpdateFunction::from_snns(file_function);
+}
+
 NetUpdate::NetUpdate(const Network& net, UpdateFunction function) : function_(function) {
   if (function.kind == UpdateFunction::TopologicalOrder && !net.contexts.empty())
     throw std::runtime_error(

@@ -52,6 +52,12 @@ struct UpdateFunction {
 
 std::vector<std::string> update_function_names();
 
+// The update function a tool uses for `net`: `requested` if given, else the
+// net file's own (`file_function`), except that nets with context units
+// take JE_Order, the only one SNNS can run on them.
+UpdateFunction update_function_for(const Network& net, const std::string& file_function,
+                                   const std::string& requested);
+
 // An update function with what SNNS keeps for it between updates: the
 // Random_Permutation order and JE_Order's scratch.
 class NetUpdate {

@@ -9,14 +9,6 @@
 namespace nets {
 namespace {
 
-// The file's update function, or JE_Order where SNNS's feed-forward ones
-// cannot run (nets with context units).
-UpdateFunction update_function(const LoadedNet& loaded, const std::string& name) {
-  if (!name.empty()) return UpdateFunction::from_snns(name);
-  if (!loaded.net.contexts.empty()) return UpdateFunction::from_snns("JE_Order");
-  return UpdateFunction::from_snns(loaded.file.update_function);
-}
-
 // Hands the user's observer everything, and computes the training set's
 // result file after the last cycle, before that cycle's test, where SNNS's
 // saveResult stands in the program (its draws come before the test's).
@@ -41,11 +33,11 @@ TrainingRun::TrainingRun(TrainingRunInputs inputs, TrainingRunOptions options)
     : in_(std::move(inputs)),
       options_(std::move(options)),
       random_(options_.seed),
-      order_(PatternOrderOptions{options_.shuffle, false}, random_) {
+      order_(PatternOrderOptions{options_.shuffle, options_.sub_shuffle}, random_) {
   // As after loadNet: the file's learning function unless one is set.
   const std::string learn_name = options_.learn_func.empty() ? in_.net.file.learning_function : options_.learn_func;
   learning_ = make_learning_function(learn_name, options_.learn_params, options_.setup);
-  update_ = update_function(in_.net, options_.update_func);
+  update_ = update_function_for(in_.net.net, in_.net.file.update_function, options_.update_func);
   NetUpdate(in_.net.net, update_);  // refuses an update function the net cannot run
   in_.net.file.learning_function = learning_->name();
   in_.net.file.update_function = update_.name();

@@ -28,6 +28,7 @@ struct TrainingRunOptions {
   LearningSetup setup;
   std::string update_func;  // for result files; empty: the file's (JE_Order for nets with context units)
   bool shuffle = false;     // setShuffle(TRUE)
+  bool sub_shuffle = false; // setSubShuffle(TRUE)
   long seed = 0;            // setSeed(seed)
   std::optional<InitSpec> init;    // initNet() with it before the first cycle
   TrainingSessionOptions session;  // its `test` is set by the run from the test set given
