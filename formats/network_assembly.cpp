@@ -31,6 +31,8 @@ void NetAssembly::add_unit(const UnitType* type) {
   u.unit.layer = static_cast<std::uint16_t>(defaults.layer);
   u.unit.act_func = type ? type->act_func : defaults.act_func;
   u.unit.out_func = type ? type->out_func : defaults.out_func;
+  u.unit.act_func_at = type ? type->act_func_at : defaults.act_func_at;
+  u.unit.out_func_at = type ? type->out_func_at : defaults.out_func_at;
   if (type) {
     u.unit.type_name = type->name;
     // Type sites are held reversed and prepended again to the unit: the
@@ -51,6 +53,8 @@ NetworkFile NetAssembly::assemble() {
   net.name = name;
   if (!learning_function.empty()) net.learning_function = learning_function;
   if (!update_function.empty()) net.update_function = update_function;
+  net.learning_function_at = learning_function_at;
+  net.update_function_at = update_function_at;
   net.pruning_function = pruning_function.empty() ? "MagPruning" : pruning_function;
   net.subordinate_learning_function = subordinate_function.empty() ? "Std_Backpropagation" : subordinate_function;
   net.defaults = defaults;

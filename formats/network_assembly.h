@@ -26,6 +26,7 @@ struct PendingUnit {
 
 struct NetAssembly {
   std::string name, learning_function, update_function, pruning_function, subordinate_function;
+  SourceSpot learning_function_at, update_function_at;
   std::vector<SiteType> sites;  // file order
   std::vector<UnitType> types;  // file order, each with its sites in file order
   UnitDefaults defaults;

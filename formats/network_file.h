@@ -23,6 +23,14 @@ enum class UnitRole { Input, Output, Hidden, Dual, Special, SpecialInput, Specia
 const char* role_code(UnitRole role);
 std::optional<UnitRole> role_from_code(std::string_view code);
 
+// Where a value was read, for messages about it after reading: 1-based line
+// and column and that line's text; line 0: not read from a file.
+struct SourceSpot {
+  int line = 0;
+  int column = 0;
+  std::string text;
+};
+
 struct SiteType {
   std::string name;
   std::string function;
@@ -33,6 +41,7 @@ struct UnitType {
   std::string act_func;
   std::string out_func;
   std::vector<std::string> sites;  // memory order
+  SourceSpot act_func_at, out_func_at;
 };
 
 struct Link {
@@ -60,6 +69,7 @@ struct UnitDefaults {
   int layer = 1;
   std::string act_func = "Act_Logistic";
   std::string out_func = "Out_Identity";
+  SourceSpot act_func_at, out_func_at;
 };
 
 struct Unit {
@@ -81,6 +91,9 @@ struct Unit {
   std::vector<Link> links;            // direct incoming links, memory order
   std::vector<SiteLinks> site_links;  // incoming links per site, in the unit's site order
   TimeDelay time_delay;
+  // Where act_func and out_func were read: the unit's row, its type's or the
+  // default section's.
+  SourceSpot act_func_at, out_func_at;
 };
 
 struct Translation3D {
@@ -94,6 +107,7 @@ struct NetworkFile {
   std::string update_function = "Topological_Order";
   std::string pruning_function;               // only with PruningFeedForward
   std::string subordinate_learning_function;  // only with PruningFeedForward
+  SourceSpot learning_function_at, update_function_at;  // their header lines
   UnitDefaults defaults;
   std::vector<SiteType> site_types;  // memory order
   std::vector<UnitType> unit_types;  // memory order

@@ -197,6 +197,10 @@ class Reader {
   bool empty_cell();
   std::string symbol();
   std::string word(const char* what);
+  // The spot of a value of `length` characters that ends at `end`.
+  SourceSpot spot_before(size_t end, size_t length) const;
+  // The spot of `value`'s first appearance in the line holding `offset`.
+  SourceSpot spot_of(const std::string& value, size_t offset) const;
   void symbol_ok(const std::string& name) const;
   void check_function(FunctionKind kind, const std::string& name, Code code) const;
   PendingUnit& unit(int number);
@@ -419,8 +423,12 @@ void Reader::read_header() {
         r = LineScan::Match;
         if (title == Title::LearningFunction) {
           net_.learning_function = value;
+          net_.learning_function_at = spot_of(value, s->start);
           if (value == "PruningFeedForward") lines += 2;
-        } else if (title == Title::UpdateFunction) net_.update_function = value;
+        } else if (title == Title::UpdateFunction) {
+          net_.update_function = value;
+          net_.update_function_at = spot_of(value, s->start);
+        }
         else if (title == Title::PruningFunction) net_.pruning_function = value;
         else net_.subordinate_function = value;
         break;
@@ -461,6 +469,7 @@ void Reader::read_types() {
     if (!(name = in_.word()) || in_.pipe() != Found::Yes || !(act = in_.word()) || in_.pipe() != Found::Yes ||
         !(out = in_.word()))
       fail(Code::Syntax, "expected \"name | act func | out func |\"");
+    const size_t row = in_.offset();  // still on the type's row
     skip_pipe();
     std::vector<std::string> site_names;
     if (in_.newline() != Found::Yes) {
@@ -477,8 +486,21 @@ void Reader::read_types() {
     check_function(FunctionKind::Activation, *act, Code::ActFunc);
     for (const std::string& site : site_names)
       if (!net_.find_site(site)) fail(Code::UndefSite, site);
-    net_.types.push_back(UnitType{*name, *act, *out, site_names});
+    net_.types.push_back(UnitType{*name, *act, *out, site_names, spot_of(*act, row), spot_of(*out, row)});
   }
+}
+
+SourceSpot Reader::spot_before(size_t end, size_t length) const {
+  const size_t start = end - std::min(end, length);
+  const TextPosition at = in_.position(start);
+  return SourceSpot{at.line, at.column, std::string(in_.line_text(start))};
+}
+
+SourceSpot Reader::spot_of(const std::string& value, size_t offset) const {
+  const TextPosition at = in_.position(offset);
+  const std::string text(in_.line_text(offset));
+  const size_t found = text.find(value);
+  return SourceSpot{at.line, found == std::string::npos ? 0 : static_cast<int>(found) + 1, text};
 }
 
 void Reader::read_defaults() {
@@ -495,7 +517,9 @@ void Reader::read_defaults() {
   if (!role) fail(Code::TType, "\"" + *st + "\"");
   check_function(FunctionKind::Activation, *act_func, Code::ActFunc);
   check_function(FunctionKind::Output, *out_func, Code::OutFunc);
-  net_.defaults = UnitDefaults{*act, *bias, *role, *subnet, *layer, *act_func, *out_func};
+  net_.defaults = UnitDefaults{*act,      *bias,     *role,
+                               *subnet,   *layer,    *act_func,
+                               *out_func, spot_of(*act_func, in_.offset()), spot_of(*out_func, in_.offset())};
   switch (dash_line_after_space(kDefaultTable.bars)) {
     case DashLine::Yes: return;
     case DashLine::End: fail(Code::Eof);
@@ -584,12 +608,14 @@ void Reader::read_unit_row(int expected) {
       std::string func = word("an activation function");
       check_function(FunctionKind::Activation, func, Code::ActFunc);
       unit.act_func = func;
+      unit.act_func_at = spot_before(in_.offset(), func.size());
       skip_pipe();
     }
     if (!empty_cell()) {
       std::string func = word("an output function");
       check_function(FunctionKind::Output, func, Code::OutFunc);
       unit.out_func = func;
+      unit.out_func_at = spot_before(in_.offset(), func.size());
       skip_pipe();
     }
   }

@@ -35,13 +35,10 @@ void run(const po::variables_map& vm) {
 
   // testNet() with the test function of the learning function (the file's
   // unless one is set): its error tolerance is what matters.
-  const std::string learn_name =
-      vm.count("learn-func") ? vm["learn-func"].as<std::string>() : loaded.file.learning_function;
-  std::unique_ptr<LearningFunction> tester =
-      make_learning_function(learn_name, vm["learn-params"].as<std::vector<float>>());
+  std::unique_ptr<LearningFunction> tester = learning_function_for(
+      loaded, vm.count("learn-func") ? vm["learn-func"].as<std::string>() : "", vm["learn-params"].as<std::vector<float>>());
   tester->check(net, patterns);
-  NetUpdate update(net, update_function_for(net, loaded.file.update_function,
-                                            vm.count("update-func") ? vm["update-func"].as<std::string>() : ""));
+  NetUpdate update(net, update_function_for(loaded, vm.count("update-func") ? vm["update-func"].as<std::string>() : ""));
   Drand48 random(vm.count("seed") ? vm["seed"].as<long>() : static_cast<long>(std::time(nullptr)));
   PatternOrderOptions order_options;
   order_options.shuffle = vm.count("shuffle") != 0;

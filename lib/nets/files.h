@@ -4,7 +4,9 @@
 #include <string>
 
 #include "formats/network_file.h"
+#include "lib/nets/learning_function.h"
 #include "lib/nets/network.h"
+#include "lib/nets/order.h"
 #include "lib/nets/training.h"
 
 namespace nets {
@@ -23,6 +25,16 @@ struct LoadedNet {
 LoadedNet load_net(const std::string& text, const std::string& name);
 // `sub_patterns`: how variable-size patterns are cut (setSubPattern).
 PatternData load_patterns(const std::string& text, const std::string& name, const SubPatternOptions& sub_patterns = {});
+
+// The learning function a tool uses: `requested` (an SNNS name) if not
+// empty, else the net file's, as after loadNet. One the file names that we
+// do not support is refused at its header line (snns::FileError).
+std::unique_ptr<LearningFunction> learning_function_for(const LoadedNet& loaded, const std::string& requested,
+                                                        const std::vector<float>& params,
+                                                        const LearningSetup& setup = {});
+// Likewise the update function (update_function_for in order.h), refused
+// where the net cannot run it.
+UpdateFunction update_function_for(const LoadedNet& loaded, const std::string& requested);
 
 // The net file for `net` in `state`, as SNNS's saveNet writes it.
 std::string net_text(const LoadedNet& loaded, const Network& net, const NetState& state);

@@ -34,11 +34,8 @@ TrainingRun::TrainingRun(TrainingRunInputs inputs, TrainingRunOptions options)
       options_(std::move(options)),
       random_(options_.seed),
       order_(PatternOrderOptions{options_.shuffle, options_.sub_shuffle}, random_) {
-  // As after loadNet: the file's learning function unless one is set.
-  const std::string learn_name = options_.learn_func.empty() ? in_.net.file.learning_function : options_.learn_func;
-  learning_ = make_learning_function(learn_name, options_.learn_params, options_.setup);
-  update_ = update_function_for(in_.net.net, in_.net.file.update_function, options_.update_func);
-  NetUpdate(in_.net.net, update_);  // refuses an update function the net cannot run
+  learning_ = learning_function_for(in_.net, options_.learn_func, options_.learn_params, options_.setup);
+  update_ = update_function_for(in_.net, options_.update_func);
   in_.net.file.learning_function = learning_->name();
   in_.net.file.update_function = update_.name();
   check_fits(in_.net.net, in_.train, in_.train_name);
