@@ -1,6 +1,7 @@
 #include "lib/export/c_export.h"
 
 #include <set>
+#include <stdexcept>
 #include <sstream>
 
 #include "export_entry_text.h"
@@ -31,8 +32,7 @@ const char* act_helper(ActFunc f) {
   switch (f) {
     case ActFunc::Logistic: return "logistic";
     case ActFunc::TanH: return "tanh_act";
-    case ActFunc::Identity:
-    case ActFunc::IdentityPlusBias: break;
+    default: break;  // no helper (Act_Identity, Act_IdentityPlusBias) or refused (refuse_c_unsupported)
   }
   return nullptr;
 }
@@ -83,8 +83,7 @@ class Writer {
     switch (p.act) {
       case ActFunc::Identity: return "net";
       case ActFunc::IdentityPlusBias: return "net + " + literal(p.bias);
-      case ActFunc::Logistic:
-      case ActFunc::TanH: break;
+      default: break;  // Act_Logistic, Act_TanH: a helper
     }
     const char* h = act_helper(p.act);
     helpers_.insert(h);
@@ -205,9 +204,21 @@ std::string source_file(const StepPlan& plan, const std::string& name) {
   return o.str();
 }
 
+// The activation functions this exporter writes; the net loads with more.
+void refuse_c_unsupported(const nets::LoadedNet& net) {
+  for (int u = 0; u < net.net.unit_count; ++u) {
+    const ActFunc f = net.net.act_func[u];
+    if (f != ActFunc::Logistic && f != ActFunc::TanH && f != ActFunc::Identity && f != ActFunc::IdentityPlusBias)
+      throw std::runtime_error(net.name + ": unit " + std::to_string(u + 1) + ": " + nets::act_func_name(f) +
+                               " cannot be exported (the C export writes Act_Logistic, Act_TanH, Act_Identity and "
+                               "Act_IdentityPlusBias)");
+  }
+}
+
 }  // namespace
 
 std::vector<ExportedFile> CExporter::files(const nets::LoadedNet& net, const std::string& name) const {
+  refuse_c_unsupported(net);
   const StepPlan plan = plan_step(net.net, unit_names(net.file), net.name);
   return {{name + ".h", header(plan, name, net.name)}, {name + ".c", source_file(plan, name)}};
 }

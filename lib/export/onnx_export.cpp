@@ -93,8 +93,7 @@ class GraphBuilder {
                                           to_float(node("Exp", {ad}))})});
         return to_float(node("Div", {scalar_double(1.0), node("Add", {scalar_double(1.0), to_double(e)})}));
       }
-      case ActFunc::Identity:
-      case ActFunc::IdentityPlusBias: break;
+      default: break;  // Act_IdentityPlusBias (the others are refused: refuse_onnx_unsupported)
     }
     return node("Add", {net, b});
   }
@@ -258,9 +257,21 @@ std::string state_text(const std::vector<float>& state) {
   return text;
 }
 
+// The activation functions this exporter writes; the net loads with more.
+void refuse_onnx_unsupported(const nets::LoadedNet& net) {
+  for (int u = 0; u < net.net.unit_count; ++u) {
+    const ActFunc f = net.net.act_func[u];
+    if (f != ActFunc::Logistic && f != ActFunc::TanH && f != ActFunc::Identity && f != ActFunc::IdentityPlusBias)
+      throw std::runtime_error(net.name + ": unit " + std::to_string(u + 1) + ": " + nets::act_func_name(f) +
+                               " cannot be exported (the ONNX export writes Act_Logistic, Act_TanH, Act_Identity and "
+                               "Act_IdentityPlusBias)");
+  }
+}
+
 }  // namespace
 
 std::vector<ExportedFile> OnnxExporter::files(const nets::LoadedNet& net, const std::string& name) const {
+  refuse_onnx_unsupported(net);
   const StepPlan plan = plan_step(net.net, unit_names(net.file), net.name);
   onnx::ModelProto model;
   model.set_ir_version(onnx::IR_VERSION);

@@ -140,7 +140,7 @@ void GenericExecutor::sweep(const Cycle& c, BatchWorkspace& w, NetState& state, 
         const float a = activation(net.act_func[u], s[r], net.bias[u]);
         state.act[u] = a;
         state.out[u] = output(net.out_func[u], a);
-        w.deriv[u * n + p] = derivative(net.act_func[u], a);
+        w.deriv[u * n + p] = derivative(net.act_func[u], a, s[r], net.bias[u]);
       }
     }
     // The other slope rows' sources, for the steps across patterns.

@@ -35,6 +35,11 @@ void BatchGradient::work() {
 }
 
 bool BatchGradient::applies(const Network& net) {
+  // The engine's sums start from 0 and its derivatives read only the
+  // activation: it is checked against the per-pattern loop with these four.
+  for (ActFunc f : net.act_func)
+    if (f != ActFunc::Logistic && f != ActFunc::TanH && f != ActFunc::Identity && f != ActFunc::IdentityPlusBias)
+      return false;
   for (int c : net.contexts)
     for (int l = net.link_begin[c]; l < net.link_begin[c + 1]; ++l)
       if (net.kind[net.link_src[l]] == Kind::Output) return false;

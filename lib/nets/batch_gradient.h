@@ -51,7 +51,8 @@ class BatchGradient {
   BatchGradient(const BatchGradient&) = delete;
   BatchGradient& operator=(const BatchGradient&) = delete;
 
-  // Whether the net has the shape this engine handles (no context reads an output unit).
+  // Whether the net has the shape this engine handles (no context reads an
+  // output unit; Act_Logistic, Act_TanH, Act_Identity, Act_IdentityPlusBias only).
   static bool applies(const Network& net);
 
   // Adds the cycle's slopes to g exactly as the per-pattern loop would,

@@ -40,9 +40,10 @@ void output_sums(const BatchPlan& plan, const Kernels& kernels, const Cycle& c, 
           continue;
         }
         for (int p = begin; p < end; ++p) {
-          const float a = activation(net.act_func[o], out[p], bias);
+          const float x = out[p];
+          const float a = activation(net.act_func[o], x, bias);
           out[p] = output(net.out_func[o], a);
-          deriv[p] = derivative(net.act_func[o], a);
+          deriv[p] = derivative(net.act_func[o], a, x, bias);
         }
       }
       continue;
@@ -79,7 +80,7 @@ void output_sums(const BatchPlan& plan, const Kernels& kernels, const Cycle& c, 
         if (net.kind[o] != Kind::Output) continue;
         const float a = activation(net.act_func[o], s[r], net.bias[o]);
         w.out_t[o * n + p] = output(net.out_func[o], a);
-        w.deriv[o * n + p] = derivative(net.act_func[o], a);
+        w.deriv[o * n + p] = derivative(net.act_func[o], a, s[r], net.bias[o]);
         if (p == w.n - 1) w.last_output_act[plan.trained_index[o] - hidden] = a;
       }
     }
@@ -134,7 +135,7 @@ void back_propagate(const BatchPlan& plan, const Kernels& kernels, const Cycle& 
     if (!b.uniform_tanh) continue;
     for (int u : b.units) {
       float* d = w.deriv.data() + u * n;
-      for (int p = begin; p < end; ++p) d[p] = derivative(ActFunc::TanH, d[p]);
+      for (int p = begin; p < end; ++p) d[p] = tanh_derivative(d[p]);
     }
   }
   for (auto it = net.hidden.rbegin(); it != net.hidden.rend(); ++it) {

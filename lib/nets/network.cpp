@@ -6,6 +6,39 @@
 namespace nets {
 namespace {
 
+constexpr std::pair<ActFunc, const char*> act_names[] = {
+    {ActFunc::Logistic, "Act_Logistic"},
+    {ActFunc::LogisticTbl, "Act_LogisticTbl"},
+    {ActFunc::LogSym, "Act_LogSym"},
+    {ActFunc::Elliott, "Act_Elliott"},
+    {ActFunc::TanH, "Act_TanH"},
+    {ActFunc::TanHXdiv2, "Act_TanH_Xdiv2"},
+    {ActFunc::Identity, "Act_Identity"},
+    {ActFunc::IdentityPlusBias, "Act_IdentityPlusBias"},
+    {ActFunc::BSB, "Act_BSB"},
+    {ActFunc::Sinus, "Act_Sinus"},
+    {ActFunc::Exponential, "Act_Exponential"},
+    {ActFunc::Softmax, "Act_Softmax"},
+    {ActFunc::Signum, "Act_Signum"},
+    {ActFunc::Signum0, "Act_Signum0"},
+    {ActFunc::StepFunc, "Act_StepFunc"},
+    {ActFunc::Perceptron, "Act_Perceptron"},
+    {ActFunc::CCThresh, "Act_CC_Thresh"},
+    {ActFunc::LessThan0, "Act_less_than_0"},
+    {ActFunc::AtMost0, "Act_at_most_0"},
+    {ActFunc::AtLeast1, "Act_at_least_1"},
+    {ActFunc::AtLeast2, "Act_at_least_2"},
+    {ActFunc::Exactly1, "Act_exactly_1"},
+    {ActFunc::Product, "Act_Product"},
+};
+
+constexpr std::pair<OutFunc, const char*> out_names[] = {
+    {OutFunc::Identity, "Out_Identity"},
+    {OutFunc::Clip01, "Out_Clip_01"},
+    {OutFunc::Clip11, "Out_Clip_11"},
+    {OutFunc::Threshold05, "Out_Threshold05"},
+};
+
 struct Checker {
   const Network& net;
   const snns::NetworkFile& file;
@@ -63,7 +96,8 @@ struct Checker {
     return reached;
   }
 
-  void check() const {
+  // The JE check and sort (ELMAN.md §1.3) short of building the lists.
+  void je_check() const {
     if (net.unit_count == 0) fail("network has no units");
     std::vector<char> reached = reached_from_outputs();
     if (net.outputs.empty()) fail("network has no output units");
@@ -87,9 +121,62 @@ struct Checker {
                unit_text(u));
     }
   }
+  // Topological_Order's sort (kr_topoSortFF), its checks in its order:
+  // input units with incoming links, no inputs, then a depth-first search
+  // backwards from every output unit in unit order, following the links in
+  // memory order, that fails at the first cycle or output unit met again
+  // (an output unit feeding another unit), no outputs, and last any unit the
+  // searches did not reach (special units excepted; input units too must
+  // lead to an output). Returns the hidden units in post-order.
+  std::vector<int> feed_forward_sort() const {
+    if (net.unit_count == 0) fail("network has no units");
+    for (int u : net.inputs)
+      if (net.link_begin[u] != net.link_begin[u + 1]) fail("input " + unit_text(u) + " has incoming links");
+    if (net.inputs.empty()) fail("network has no input units");
+    const int n = net.unit_count;
+    std::vector<char> state(n, 0);  // 0 new, 1 on the search path, 2 done
+    std::vector<int> hidden;
+    std::vector<std::pair<int, int>> stack;  // unit, next link
+    auto enter = [&](int u) {
+      if (state[u] != 0) {
+        if (net.kind[u] == Kind::Output) fail("output " + unit_text(u) + " has an outgoing link to " + reader_of(u));
+        if (state[u] == 1) fail("network contains cycles: " + unit_text(u) + " lies on a loop");
+        return;
+      }
+      state[u] = 1;
+      stack.emplace_back(u, net.link_begin[u]);
+    };
+    for (int o : net.outputs) {
+      enter(o);
+      while (!stack.empty()) {
+        auto& [u, next] = stack.back();
+        if (next < net.link_begin[u + 1]) {
+          enter(net.link_src[next++]);
+        } else {
+          state[u] = 2;
+          if (net.kind[u] == Kind::Hidden) hidden.push_back(u);
+          stack.pop_back();
+        }
+      }
+    }
+    if (net.outputs.empty()) fail("network has no output units");
+    for (int u = 0; u < n; ++u)
+      if (state[u] == 0 && !net.special[u])
+        fail("network contains dead units: " + unit_text(u) + " does not lead to an output unit");
+    return hidden;
+  }
+
+  // The first unit (in unit order) with a link from u.
+  std::string reader_of(int u) const {
+    for (int r = 0; r < net.unit_count; ++r)
+      for (int l = net.link_begin[r]; l < net.link_begin[r + 1]; ++l)
+        if (net.link_src[l] == u) return unit_text(r);
+    return "another unit";
+  }
 };
 
-// Hidden units in depth-first post-order from the outputs (ELMAN.md §1.4).
+// Hidden units in depth-first post-order from the outputs, contexts not
+// entered (ELMAN.md §1.4).
 std::vector<int> hidden_order(const Network& net) {
   std::vector<int> order;
   std::vector<char> seen(net.unit_count, 0);
@@ -116,28 +203,26 @@ std::vector<int> hidden_order(const Network& net) {
 }  // namespace
 
 ActFunc parse_act_func(const std::string& name) {
-  if (name == "Act_Logistic") return ActFunc::Logistic;
-  if (name == "Act_TanH") return ActFunc::TanH;
-  if (name == "Act_Identity") return ActFunc::Identity;
-  if (name == "Act_IdentityPlusBias") return ActFunc::IdentityPlusBias;
+  for (const auto& [f, n] : act_names)
+    if (name == n) return f;
   throw std::runtime_error("activation function not supported: " + name);
 }
 
 OutFunc parse_out_func(const std::string& name) {
-  if (name == "Out_Identity") return OutFunc::Identity;
-  if (name == "Out_Clip_01") return OutFunc::Clip01;
-  if (name == "Out_Clip_11") return OutFunc::Clip11;
-  if (name == "Out_Threshold05") return OutFunc::Threshold05;
+  for (const auto& [f, n] : out_names)
+    if (name == n) return f;
   throw std::runtime_error("output function not supported: " + name);
 }
 
 const char* act_func_name(ActFunc f) {
-  switch (f) {
-    case ActFunc::Logistic: return "Act_Logistic";
-    case ActFunc::TanH: return "Act_TanH";
-    case ActFunc::Identity: return "Act_Identity";
-    case ActFunc::IdentityPlusBias: return "Act_IdentityPlusBias";
-  }
+  for (const auto& [g, n] : act_names)
+    if (f == g) return n;
+  return "";
+}
+
+const char* out_func_name(OutFunc f) {
+  for (const auto& [g, n] : out_names)
+    if (f == g) return n;
   return "";
 }
 
@@ -160,10 +245,10 @@ Network Network::from_file(const snns::NetworkFile& file, const std::string& nam
       case snns::UnitRole::SpecialHidden: kind = Kind::Context; break;
       default:
         throw std::runtime_error(where + "unit type '" + snns::role_code(unit.role) +
-                                 "' not supported by the JE_ functions");
+                                 "' not supported");
     }
     if (!unit.site_links.empty() || !unit.sites.empty())
-      throw std::runtime_error(where + "units with sites are not supported by the JE_ functions");
+      throw std::runtime_error(where + "units with sites are not supported");
     try {
       net.act_func.push_back(parse_act_func(unit.act_func));
       net.out_func.push_back(parse_out_func(unit.out_func));
@@ -189,8 +274,13 @@ Network Network::from_file(const snns::NetworkFile& file, const std::string& nam
       case Kind::Hidden: break;
     }
   }
-  Checker{net, file, name}.check();
-  net.hidden = hidden_order(net);
+  const Checker checker{net, file, name};
+  if (net.contexts.empty()) {
+    net.hidden = checker.feed_forward_sort();
+  } else {
+    checker.je_check();
+    net.hidden = hidden_order(net);
+  }
   return net;
 }
 

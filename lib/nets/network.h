@@ -1,8 +1,8 @@
 #pragma once
-// A partial-recurrent (Elman/Jordan) net as SNNS's JE_ functions see it
-// (shared/snns/ELMAN.md §1): flat float arrays indexed by unit (unit number
-// minus 1), incoming links in memory order as CSR arrays, and the four
-// topological lists.
+// An SNNS net, feed-forward or partial-recurrent (Elman/Jordan), as SNNS's
+// learning and update functions see it (shared/snns/ELMAN.md §1): flat float
+// arrays indexed by unit (unit number minus 1), incoming links in memory
+// order as CSR arrays, and the four topological lists.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -34,17 +34,23 @@ struct Network {
   std::vector<int> link_begin;
   std::vector<int> link_src;  // 0-based source unit
   std::vector<float> weight;
-  // ELMAN.md §1.4, 0-based unit indices.
+  // ELMAN.md §1.4, 0-based unit indices: inputs and outputs in unit order,
+  // hidden units in depth-first post-order from the outputs (SNNS's
+  // topological sort); contexts (sh units) only in a partial-recurrent net.
   std::vector<int> inputs, hidden, outputs, contexts;
 
   int link_count() const { return static_cast<int>(weight.size()); }
   // Trainable parameters are numbered bias u -> u, link l -> unit_count + l.
   int parameter_count() const { return unit_count + link_count(); }
 
-  // Checks the net as SNNS's JE check and sort do (cycles, dead units, input
-  // units with incoming links, outputs feeding non-context units, no inputs
-  // or outputs) and builds the lists. Throws std::runtime_error
-  // "NAME: what is wrong" (NAME: the file name for messages).
+  // Checks the net and builds the lists as SNNS sorts it: a net with context
+  // (sh) units as the JE check and sort do (kr_topoCheckJE, kr_topoSortJE),
+  // any other as Topological_Order's feed-forward sort (kr_topoSort with
+  // TOPOLOGICAL_FF). Either refuses cycles, dead units, input units with
+  // incoming links, outputs feeding other (non-context) units, and nets
+  // without inputs or outputs; every unit's functions must be in arith.h.
+  // Throws std::runtime_error "NAME: what is wrong" (NAME: the file name for
+  // messages).
   static Network from_file(const snns::NetworkFile& file, const std::string& name);
 
   // The state right after loading: act from the file, out = outfunc(act).
@@ -57,11 +63,35 @@ struct Network {
   void store(const NetState& state, snns::NetworkFile& file) const;
 };
 
-// Output of unit u from its net input, as SNNS's act and out functions give it.
+// The net input of unit u from the units' outputs, as its activation
+// function forms it (arith.h NetKind), in the links' memory order.
 inline float net_input(const Network& net, const std::vector<float>& out, int u) {
+  const int begin = net.link_begin[u], end = net.link_begin[u + 1];
+  switch (net_kind(net.act_func[u])) {
+    case NetKind::Sum: break;
+    case NetKind::SumFromBias: {
+      float s = net.bias[u];
+      for (int l = begin; l < end; ++l) s = s + net.weight[l] * out[net.link_src[l]];
+      return s;
+    }
+    case NetKind::Product: {
+      float p = 1.0f;
+      for (int l = begin; l < end && p != 0.0f; ++l) p = p * (net.weight[l] * out[net.link_src[l]]);
+      return p;
+    }
+  }
   float s = 0.0f;
-  for (int l = net.link_begin[u]; l < net.link_begin[u + 1]; ++l) s = s + net.weight[l] * out[net.link_src[l]];
+  for (int l = begin; l < end; ++l) s = s + net.weight[l] * out[net.link_src[l]];
   return s;
+}
+
+// The derivative a learning function takes for unit u. As SNNS's derivative
+// functions do, those that read the net input recompute it from the current
+// outputs.
+inline float unit_derivative(const Network& net, const NetState& state, int u) {
+  const ActFunc f = net.act_func[u];
+  const float x = derivative_reads_net(f) ? net_input(net, state.out, u) : 0.0f;
+  return derivative(f, state.act[u], x, net.bias[u]);
 }
 
 inline void update_unit(const Network& net, NetState& state, int u) {
@@ -73,8 +103,12 @@ inline void update_unit(const Network& net, NetState& state, int u) {
 // ELMAN.md §4.1: contexts back to i_act.
 void reset_contexts(const Network& net, NetState& state);
 
+// The functions by their SNNS names ("Act_Logistic", "Out_Clip_01"); an
+// unknown or unsupported name throws std::runtime_error
+// "activation function not supported: NAME" (or "output function ...").
 ActFunc parse_act_func(const std::string& name);
 OutFunc parse_out_func(const std::string& name);
 const char* act_func_name(ActFunc f);
+const char* out_func_name(OutFunc f);
 
 }  // namespace nets

@@ -182,7 +182,7 @@ float Trainer::gradient(const Network& net, NetState& state, const PatternData& 
       const float d = target[k] - state.out[o];
       if (std::fabs(d) <= dmax) continue;
       e = e + d * d;
-      const float deriv = derivative(net.act_func[o], state.act[o]);
+      const float deriv = unit_derivative(net, state, o);
       const float delta = quickprop ? static_cast<float>(d * (static_cast<double>(deriv) + 0.1)) : d * deriv;
       g[o] = g[o] + (-delta);
       for (int l = net.link_begin[o]; l < net.link_begin[o + 1]; ++l) {
@@ -193,7 +193,7 @@ float Trainer::gradient(const Network& net, NetState& state, const PatternData& 
     }
     for (auto it = net.hidden.rbegin(); it != net.hidden.rend(); ++it) {
       const int h = *it;
-      const float deriv = derivative(net.act_func[h], state.act[h]);
+      const float deriv = unit_derivative(net, state, h);
       const float delta = quickprop ? static_cast<float>((static_cast<double>(deriv) + 0.1) * acc[h]) : deriv * acc[h];
       g[h] = g[h] + (-delta);
       for (int l = net.link_begin[h]; l < net.link_begin[h + 1]; ++l) {
@@ -316,13 +316,13 @@ float online_cycle(Network& net, NetState& state, const PatternData& patterns, c
       const float d = target[k] - state.out[o];
       if (std::fabs(d) <= r.dmax) continue;
       e = e + d * d;
-      float deriv = derivative(net.act_func[o], state.act[o]);
+      float deriv = unit_derivative(net, state, o);
       if (r.momentum) deriv = deriv + r.flat_spot;
       learn(o, d * deriv);
     }
     for (auto it = net.hidden.rbegin(); it != net.hidden.rend(); ++it) {
       const int h = *it;
-      float deriv = derivative(net.act_func[h], state.act[h]);
+      float deriv = unit_derivative(net, state, h);
       if (r.momentum) deriv = deriv + r.flat_spot;
       learn(h, r.momentum ? acc[h] * deriv : deriv * acc[h]);
     }

@@ -84,12 +84,12 @@ TEST(TanhDerivative, SquareIsAFloatProduct) {
     float with_double = static_cast<float>(1.0 - static_cast<double>(a) * a);
     if (with_float != with_double) {
       found = true;
-      EXPECT_EQ(bits(derivative(ActFunc::TanH, a)), bits(with_float));
+      EXPECT_EQ(bits(derivative(ActFunc::TanH, a, 0.0f, 0.0f)), bits(with_float));
     }
   }
   EXPECT_TRUE(found);
-  EXPECT_EQ(derivative(ActFunc::Logistic, 0.25f), static_cast<float>(0.25 * 0.75));
-  EXPECT_EQ(derivative(ActFunc::IdentityPlusBias, 7.0f), 1.0f);
+  EXPECT_EQ(derivative(ActFunc::Logistic, 0.25f, 0.0f, 0.0f), static_cast<float>(0.25 * 0.75));
+  EXPECT_EQ(derivative(ActFunc::IdentityPlusBias, 7.0f, 0.0f, 0.0f), 1.0f);
 }
 
 TEST(TeacherForcing, MixesInDoubleWithFloatProduct) {
@@ -185,8 +185,8 @@ TEST(Network, ChecksWithClearMessages) {
   snns::NetworkFile noout = tiny_elman();
   noout.units[2].role = snns::UnitRole::Hidden;
   EXPECT_NE(message(noout).find("no output units"), std::string::npos) << message(noout);
-  snns::NetworkFile badfunc = tiny_elman("Act_Signum");
-  EXPECT_NE(message(badfunc).find("not supported: Act_Signum"), std::string::npos) << message(badfunc);
+  snns::NetworkFile badfunc = tiny_elman("Act_HystStep");
+  EXPECT_NE(message(badfunc).find("not supported: Act_HystStep"), std::string::npos) << message(badfunc);
 }
 
 TEST(Training, ContextsResetEveryCycleAndUpdatedSequentially) {

@@ -81,10 +81,10 @@ TEST_F(BadInput, UnsupportedActivationFunction) {
   auto made = run(tool_path("elman-net") + " --inputs 2 --hidden 3 --outputs 1 --hidden-act Act_TanH -o -");
   ASSERT_EQ(made.exit_code, 0);
   std::string text = made.out;
-  for (size_t at; (at = text.find("Act_TanH    ")) != std::string::npos;) text.replace(at, 12, "Act_Signum  ");
+  for (size_t at; (at = text.find("Act_TanH    ")) != std::string::npos;) text.replace(at, 12, "Act_HystStep");
   write_file(dir + "/signum.net", text);
   expect_refused("--net " + dir + "/signum.net --patterns " + dir + "/ok.pat --learn-func JE_Rprop",
-                 "not supported: Act_Signum");
+                 "not supported: Act_HystStep");
 }
 
 TEST_F(BadInput, NonElmanNet) {
