@@ -220,12 +220,6 @@ const char* act_func_name(ActFunc f) {
   return "";
 }
 
-const char* out_func_name(OutFunc f) {
-  for (const auto& [g, n] : out_names)
-    if (f == g) return n;
-  return "";
-}
-
 Network Network::from_file(const snns::NetworkFile& file, const std::string& name) {
   Network net;
   const int n = static_cast<int>(file.units.size());

@@ -109,6 +109,5 @@ void reset_contexts(const Network& net, NetState& state);
 ActFunc parse_act_func(const std::string& name);
 OutFunc parse_out_func(const std::string& name);
 const char* act_func_name(ActFunc f);
-const char* out_func_name(OutFunc f);
 
 }  // namespace nets

@@ -345,8 +345,10 @@ TEST(FunctionNames, EveryFunctionBothWays) {
         "Act_Signum0", "Act_StepFunc", "Act_Perceptron", "Act_CC_Thresh", "Act_less_than_0", "Act_at_most_0",
         "Act_at_least_1", "Act_at_least_2", "Act_exactly_1", "Act_Product"})
     EXPECT_STREQ(act_func_name(parse_act_func(name)), name);
-  for (const char* name : {"Out_Identity", "Out_Clip_01", "Out_Clip_11", "Out_Threshold05"})
-    EXPECT_STREQ(out_func_name(parse_out_func(name)), name);
+  EXPECT_EQ(parse_out_func("Out_Identity"), OutFunc::Identity);
+  EXPECT_EQ(parse_out_func("Out_Clip_01"), OutFunc::Clip01);
+  EXPECT_EQ(parse_out_func("Out_Clip_11"), OutFunc::Clip11);
+  EXPECT_EQ(parse_out_func("Out_Threshold05"), OutFunc::Threshold05);
   // Stateful functions, sites' and other net types' functions, and names
   // SNNS 4.3 does not have are refused by name.
   for (const char* name : {"Act_HystStep", "Act_BAM", "Act_RM", "Act_TD_Logistic", "Act_RBF_Gaussian",
