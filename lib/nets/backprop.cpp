@@ -249,9 +249,17 @@ float backprop_test_error(const Network& net, NetState& state, const PatternData
   return sse;
 }
 
+LayeredNet* layered_plan(std::unique_ptr<LayeredNet>& plan, const Network& net, bool reference) {
+  if (reference) return nullptr;
+  if (!plan || !plan->fits(net)) plan = LayeredNet::plan(net);
+  return plan.get();
+}
+
 float Backprop::train_cycle(Network& net, NetState& state, const PatternData& patterns,
                             const std::vector<int>& order) {
   bpd::check(name(), net, patterns, order);
+  if (LayeredNet* fast = layered_plan(layered_, net, reference_))
+    return fast->online_cycle(net, state, patterns, order, OnlineRule{options_.eta, options_.dmax}, nullptr);
   bpd::PlainStep step{options_.eta};
   return bpd::online_cycle(net, state, patterns, order, options_.dmax, std::nullopt, error_, step);
 }
@@ -269,8 +277,14 @@ float BackpropMomentum::train_cycle(Network& net, NetState& state, const Pattern
   // created with them 0, and the initialisation zeroes them again.
   if (needs_init_ || previous_change_.size() != static_cast<size_t>(net.parameter_count()))
     previous_change_.assign(static_cast<size_t>(net.parameter_count()), 0.0f);
-  bpd::MomentumStep step{options_.eta, options_.mu, previous_change_.data(), net.unit_count};
-  const float sse = bpd::online_cycle(net, state, patterns, order, options_.dmax, options_.flat_spot, error_, step);
+  float sse;
+  if (LayeredNet* fast = layered_plan(layered_, net, reference_)) {
+    const OnlineRule rule{options_.eta, options_.dmax, true, options_.mu, options_.flat_spot};
+    sse = fast->online_cycle(net, state, patterns, order, rule, previous_change_.data());
+  } else {
+    bpd::MomentumStep step{options_.eta, options_.mu, previous_change_.data(), net.unit_count};
+    sse = bpd::online_cycle(net, state, patterns, order, options_.dmax, options_.flat_spot, error_, step);
+  }
   needs_init_ = false;
   return sse;
 }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <vector>
 
+#include "lib/nets/layered.h"
 #include "lib/nets/learning_function.h"
 
 namespace nets {
@@ -38,9 +39,11 @@ struct BackpropChunkOptions {
 };
 
 // Online backpropagation: weights change after every sub-pattern.
+// Layered nets take layered.h's fast path (the same values bit for bit);
+// reference: always the plain per-pattern loop (for tests).
 class Backprop : public LearningFunction {
  public:
-  explicit Backprop(BackpropOptions options) : options_(options) {}
+  explicit Backprop(BackpropOptions options, bool reference = false) : options_(options), reference_(reference) {}
   const char* name() const override { return "Std_Backpropagation"; }
   float train_cycle(Network& net, NetState& state, const PatternData& patterns,
                     const std::vector<int>& order) override;
@@ -50,12 +53,16 @@ class Backprop : public LearningFunction {
 
  private:
   BackpropOptions options_;
+  bool reference_;
   std::vector<float> error_;  // per unit: the error summed from its successors (SNNS's Aux)
+  std::unique_ptr<LayeredNet> layered_;
 };
 
+// Fast path and reference as Backprop.
 class BackpropMomentum : public LearningFunction {
  public:
-  explicit BackpropMomentum(BackpropMomentumOptions options) : options_(options) {}
+  explicit BackpropMomentum(BackpropMomentumOptions options, bool reference = false)
+      : options_(options), reference_(reference) {}
   const char* name() const override { return "BackpropMomentum"; }
   float train_cycle(Network& net, NetState& state, const PatternData& patterns,
                     const std::vector<int>& order) override;
@@ -67,10 +74,12 @@ class BackpropMomentum : public LearningFunction {
 
  private:
   BackpropMomentumOptions options_;
+  bool reference_;
   bool needs_init_ = true;
   // Per parameter (bias u -> u, link l -> unit_count + l): its previous change.
   std::vector<float> previous_change_;
   std::vector<float> error_;
+  std::unique_ptr<LayeredNet> layered_;
 };
 
 class BackpropWeightDecay : public LearningFunction {
@@ -130,6 +139,10 @@ class BackpropChunk : public ChunkedBackprop {
   // size below 1 updates after every sub-pattern.
   static int chunk_size(float p3);
 };
+
+// The layered plan for `net` in `plan`, made again when the net's structure
+// changed; nullptr where the net is not layered (or `reference`).
+LayeredNet* layered_plan(std::unique_ptr<LayeredNet>& plan, const Network& net, bool reference);
 
 // SNNS's testNetBackward2 after a forward pass per sub-pattern: the summed
 // squared output differences beyond dmax, outputs in reverse order.

@@ -4,6 +4,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include "lib/nets/backprop.h"
+#include "lib/nets/quickprop.h"
+#include "lib/nets/rprop.h"
+#include "lib/nets/scg.h"
 #include "lib/nets/training.h"
 
 namespace nets {
@@ -24,6 +28,9 @@ const std::vector<std::pair<std::string, Factory>>& learning_functions() {
       {"JE_BP", je_function},
       {"JE_BP_Momentum", je_function},
       {"JE_Quickprop", je_function},
+      {"Std_Backpropagation", [](const std::string&, const std::vector<float>& p, const LearningSetup&) { return make_backprop(p); }},
+      {"BackpropMomentum", [](const std::string&, const std::vector<float>& p, const LearningSetup&) { return make_backprop_momentum(p); }},
+      {"Rprop", [](const std::string&, const std::vector<float>& p, const LearningSetup&) { return make_rprop(p); }},
   };
   return functions;
 }
