@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <immintrin.h>
 #include <new>
 
 #include "lib/nets/exact_logistic.h"
@@ -24,17 +25,16 @@ inline int padded(int n) { return (n + kWidth - 1) / kWidth * kWidth; }
 
 #define NETS_INLINE __attribute__((always_inline)) inline
 
-NETS_INLINE V load(const float* p) {
-  V v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-NETS_INLINE void store(float* p, V v) { std::memcpy(p, &v, sizeof v); }
-NETS_INLINE V broadcast(float x) { return V{} + x; }
+// Unaligned access through the vector type itself (not memcpy, whose char
+// accesses could alias anything and make every field be read again).
+typedef float VUnaligned __attribute__((vector_size(kWidth * sizeof(float)), aligned(sizeof(float))));
+typedef int VMaskUnaligned __attribute__((vector_size(kWidth * sizeof(int)), aligned(sizeof(int))));
+NETS_INLINE V load(const float* p) { return *reinterpret_cast<const VUnaligned*>(p); }
+NETS_INLINE void store(float* p, V v) { *reinterpret_cast<VUnaligned*>(p) = v; }
 // The lanes whose float holds any bit set (the `active` masks).
 NETS_INLINE VMask load_mask(const float* p) {
   VMask m;
-  std::memcpy(&m, p, sizeof m);
+  std::memcpy(&m, p, sizeof m);  // (rare: only where an output learns nothing)
   return m != 0;
 }
 
@@ -82,6 +82,7 @@ struct LayeredNet::Layer {
   Floats delta, learn, active;   // active: all bits set where the unit learns in this pattern
   Floats err;                    // hidden layers: the error handed back by the next layer
   Floats xg;                     // m × np, not dense: each link's source output
+  const float* xs = nullptr;     // not dense: xg, or the first layer's row of the pattern in the cache
   Floats tanh_in;                // TanH: net + bias
   bool all_active = true;
 };
@@ -100,25 +101,40 @@ NETS_INLINE void sum_block(const Layer& ly, const float* x, int b0, float* s) {
   if (ly.dense) {
     for (int i = 0; i < ly.m; ++i) {
       const float* wr = ly.wt.data() + i * np + b0 * kWidth;
-      const V xi = broadcast(x[i]);
+      const float xi = x[i];  // a scalar operand acts on every lane
       for (int b = 0; b < B; ++b) acc[b] = acc[b] + load(wr + b * kWidth) * xi;
     }
   } else {
     for (int i = 0; i < ly.m; ++i) {
       const float* wr = ly.wt.data() + i * np + b0 * kWidth;
-      const float* xr = ly.xg.data() + i * np + b0 * kWidth;
+      const float* xr = ly.xs + i * np + b0 * kWidth;
       for (int b = 0; b < B; ++b) acc[b] = acc[b] + load(wr + b * kWidth) * load(xr + b * kWidth);
     }
   }
   for (int b = 0; b < B; ++b) store(s + (b0 + b) * kWidth, acc[b]);
 }
 
-NETS_INLINE void forward_layer(Layer& ly, const float* x) {
+// g[k] = x[src[k]] for k < n (n a multiple of the vector width).
+__attribute__((target("avx512f"))) void gather_avx512(const float* x, const int* src, float* g, int n) {
+  for (int k = 0; k < n; k += kWidth)
+    _mm512_store_ps(g + k, _mm512_i32gather_ps(_mm512_loadu_si512(src + k), x, 4));
+}
+void gather_portable(const float* x, const int* src, float* g, int n) {
+  for (int k = 0; k < n; ++k) g[k] = x[src[k]];
+}
+
+// `gathered`: the layer's source outputs for this pattern, gathered before
+// (nullptr: gathered here).
+template <bool Avx512>
+NETS_INLINE void forward_layer(Layer& ly, const float* x, const float* gathered) {
   const int np = ly.np;
   if (!ly.dense) {
-    float* g = ly.xg.data();
-    const int* src = ly.src_t.data();
-    for (int k = 0; k < ly.m * np; ++k) g[k] = x[src[k]];
+    if (gathered) {
+      ly.xs = gathered;
+    } else {
+      (Avx512 ? gather_avx512 : gather_portable)(x, ly.src_t.data(), ly.xg.data(), ly.m * np);
+      ly.xs = ly.xg.data();
+    }
   }
   float* s = ly.net.data();
   const int blocks = np / kWidth;
@@ -146,56 +162,76 @@ NETS_INLINE void forward_layer(Layer& ly, const float* x) {
 
 // err[i] += w[k][i] * delta[k] for the layer's units k from the last to the
 // first (the backward pass's order), with the weights as they are now.
-NETS_INLINE void hand_back(const Layer& ly, float* err) {
-  const float* delta = ly.delta.data();
-  const float* active = ly.active.data();
+// Dense layers: B vectors of err from b0 on, held in registers over k.
+template <int B>
+NETS_INLINE void hand_back_block(const Layer& ly, float* err, int b0) {
+  V e[B];
+  for (int b = 0; b < B; ++b) e[b] = load(err + (b0 + b) * kWidth);
   for (int k = ly.n - 1; k >= 0; --k) {
-    if (active[k] == 0.0f) continue;
-    const float* wr = ly.w.data() + k * ly.mp;
-    if (ly.dense) {
-      const V d = broadcast(delta[k]);
-      for (int i = 0; i < ly.mp; i += kWidth) store(err + i, load(err + i) + load(wr + i) * d);
-    } else {
-      const int* src = ly.src_c.data() + k * ly.mp;
-      for (int i = 0; i < ly.m; ++i) err[src[i]] = err[src[i]] + wr[i] * delta[k];
+    if (ly.active[k] == 0.0f) continue;
+    const float* wr = ly.w.data() + k * ly.mp + b0 * kWidth;
+    const float d = ly.delta[k];
+    for (int b = 0; b < B; ++b) e[b] = e[b] + load(wr + b * kWidth) * d;
+  }
+  for (int b = 0; b < B; ++b) store(err + (b0 + b) * kWidth, e[b]);
+}
+
+NETS_INLINE void hand_back(const Layer& ly, float* err) {
+  if (ly.dense) {
+    const int blocks = ly.mp / kWidth;
+    int b0 = 0;
+    for (; b0 + 4 <= blocks; b0 += 4) hand_back_block<4>(ly, err, b0);
+    switch (blocks - b0) {
+      case 3: hand_back_block<3>(ly, err, b0); break;
+      case 2: hand_back_block<2>(ly, err, b0); break;
+      case 1: hand_back_block<1>(ly, err, b0); break;
+      default: break;
     }
+    return;
+  }
+  for (int k = ly.n - 1; k >= 0; --k) {
+    if (ly.active[k] == 0.0f) continue;
+    const float* wr = ly.w.data() + k * ly.mp;
+    const int* src = ly.src_c.data() + k * ly.mp;
+    for (int i = 0; i < ly.m; ++i) err[src[i]] = err[src[i]] + wr[i] * ly.delta[k];
   }
 }
 
-// The source output of link i of unit j, as a vector over j (transposed
-// layout) or over i (memory order, unit k).
-NETS_INLINE V source_t(const Layer& ly, const float* x, int i, int b) {
-  return ly.dense ? broadcast(x[i]) : load(ly.xg.data() + i * ly.np + b);
+// The online step of the links i * np + b .. + 15 (transposed copy) with
+// source outputs xv: one float for every lane (dense) or a vector.
+template <bool Momentum, class X>
+NETS_INLINE void step_lanes(Layer& ly, float* wr, float* cr, int b, X xv, float mu) {
+  const V learn = load(ly.learn.data() + b);
+  const V wv = load(wr + b);
+  if constexpr (Momentum) {
+    const V cv = learn * xv + mu * load(cr + b);
+    if (ly.all_active) {
+      store(cr + b, cv);
+      store(wr + b, wv + cv);
+    } else {
+      const VMask on = load_mask(ly.active.data() + b);
+      store(cr + b, on ? cv : load(cr + b));
+      store(wr + b, on ? wv + cv : wv);
+    }
+  } else {
+    const V nw = wv + learn * xv;
+    store(wr + b, ly.all_active ? nw : (load_mask(ly.active.data() + b) ? nw : wv));
+  }
 }
 
-// The online step of every link of the layer, both copies.
+// The online step of every link of the layer, in both copies.
 template <bool Momentum>
 NETS_INLINE void update_links(Layer& ly, const float* x, float mu) {
   const int np = ly.np;
-  const V vmu = broadcast(mu);
   for (int i = 0; i < ly.m; ++i) {
     float* wr = ly.wt.data() + i * np;
     float* cr = ly.ct.data() + i * np;
-    for (int b = 0; b < np; b += kWidth) {
-      const V learn = load(ly.learn.data() + b);
-      const V xv = source_t(ly, x, i, b);
-      const V wv = load(wr + b);
-      V nw;
-      if constexpr (Momentum) {
-        const V cv = learn * xv + vmu * load(cr + b);
-        nw = wv + cv;
-        if (!ly.all_active) {
-          const VMask on = load_mask(ly.active.data() + b);
-          store(cr + b, on ? cv : load(cr + b));
-          nw = on ? nw : wv;
-        } else {
-          store(cr + b, cv);
-        }
-      } else {
-        nw = wv + learn * xv;
-        if (!ly.all_active) nw = load_mask(ly.active.data() + b) ? nw : wv;
-      }
-      store(wr + b, nw);
+    if (ly.dense) {
+      const float xi = x[i];
+      for (int b = 0; b < np; b += kWidth) step_lanes<Momentum>(ly, wr, cr, b, xi, mu);
+    } else {
+      const float* xr = ly.xs + i * np;
+      for (int b = 0; b < np; b += kWidth) step_lanes<Momentum>(ly, wr, cr, b, load(xr + b), mu);
     }
   }
   if (!ly.hidden_sources) return;
@@ -205,14 +241,13 @@ NETS_INLINE void update_links(Layer& ly, const float* x, float mu) {
     float* wr = ly.w.data() + k * ly.mp;
     float* cr = ly.c.data() + k * ly.mp;
     if (ly.dense) {
-      const V vl = broadcast(learn);
       for (int i = 0; i < ly.mp; i += kWidth) {
         if constexpr (Momentum) {
-          const V cv = vl * load(x + i) + vmu * load(cr + i);
+          const V cv = learn * load(x + i) + mu * load(cr + i);
           store(cr + i, cv);
           store(wr + i, load(wr + i) + cv);
         } else {
-          store(wr + i, load(wr + i) + vl * load(x + i));
+          store(wr + i, load(wr + i) + learn * load(x + i));
         }
       }
     } else {
@@ -230,17 +265,24 @@ NETS_INLINE void update_links(Layer& ly, const float* x, float mu) {
 }
 
 // The batch functions' slope sums of the layer's links (transposed) and biases.
+template <class X>
+NETS_INLINE void slope_lanes(Layer& ly, float* gr, int b, X xv) {
+  const V sum = load(gr + b) + load(ly.learn.data() + b) * xv;
+  store(gr + b, ly.all_active ? sum : (load_mask(ly.active.data() + b) ? sum : load(gr + b)));
+}
+
 NETS_INLINE void add_slopes(Layer& ly, const float* x, float* gt, float* gb) {
   const int np = ly.np;
   for (int j = 0; j < ly.n; ++j)
     if (ly.active[j] != 0.0f) gb[j] = gb[j] + ly.learn[j];
   for (int i = 0; i < ly.m; ++i) {
     float* gr = gt + i * np;
-    for (int b = 0; b < np; b += kWidth) {
-      const V sum = load(gr + b) + load(ly.learn.data() + b) * source_t(ly, x, i, b);
-      store(gr + b, ly.all_active ? sum
-                                  : (load_mask(ly.active.data() + b) ? sum
-                                                                                                      : load(gr + b)));
+    if (ly.dense) {
+      const float xi = x[i];
+      for (int b = 0; b < np; b += kWidth) slope_lanes(ly, gr, b, xi);
+    } else {
+      const float* xr = ly.xs + i * np;
+      for (int b = 0; b < np; b += kWidth) slope_lanes(ly, gr, b, load(xr + b));
     }
   }
 }
@@ -249,9 +291,11 @@ struct OnlineArgs {
   const PatternData* patterns;
   const std::vector<int>* order;
   OnlineRule rule;
+  const float* gathered;  // the first layer's gathered inputs per pattern, or nullptr
+  size_t gathered_row;
 };
 
-template <bool Momentum>
+template <bool Avx512, bool Momentum>
 NETS_INLINE float online_impl(std::vector<Layer>& layers, const OnlineArgs& a) {
   const int count = static_cast<int>(layers.size());
   Layer& top = layers.back();
@@ -260,7 +304,8 @@ NETS_INLINE float online_impl(std::vector<Layer>& layers, const OnlineArgs& a) {
   for (int p : *a.order) {
     const float* x = a.patterns->input_of(p);
     for (int L = 0; L < count; ++L) {
-      forward_layer(layers[L], L == 0 ? x : layers[L - 1].out.data());
+      forward_layer<Avx512>(layers[L], L == 0 ? x : layers[L - 1].out.data(),
+                            L == 0 && a.gathered ? a.gathered + static_cast<size_t>(p) * a.gathered_row : nullptr);
       if (L + 1 < count) layers[L].err.zero();
     }
     // The outputs from the last to the first; one within dmax of its target learns nothing.
@@ -315,9 +360,11 @@ struct GradientArgs {
   const std::vector<int>* order;
   GradientRule rule;
   std::vector<Floats>* slopes;  // per layer: m × np link slopes, then np bias slopes
+  const float* gathered;
+  size_t gathered_row;
 };
 
-template <bool Offset, bool Plus>
+template <bool Avx512, bool Offset, bool Plus>
 NETS_INLINE float gradient_impl(std::vector<Layer>& layers, const GradientArgs& a) {
   const int count = static_cast<int>(layers.size());
   Layer& top = layers.back();
@@ -325,7 +372,8 @@ NETS_INLINE float gradient_impl(std::vector<Layer>& layers, const GradientArgs& 
   for (int p : *a.order) {
     const float* x = a.patterns->input_of(p);
     for (int L = 0; L < count; ++L) {
-      forward_layer(layers[L], L == 0 ? x : layers[L - 1].out.data());
+      forward_layer<Avx512>(layers[L], L == 0 ? x : layers[L - 1].out.data(),
+                            L == 0 && a.gathered ? a.gathered + static_cast<size_t>(p) * a.gathered_row : nullptr);
       if (L + 1 < count) layers[L].err.zero();
     }
     const float* target = a.patterns->target_of(p);
@@ -370,19 +418,19 @@ NETS_INLINE float gradient_impl(std::vector<Layer>& layers, const GradientArgs& 
 #define NETS_AVX512_TARGET __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw")))
 
 NETS_AVX512_TARGET float online_avx512(std::vector<Layer>& layers, const OnlineArgs& a) {
-  return a.rule.momentum ? online_impl<true>(layers, a) : online_impl<false>(layers, a);
+  return a.rule.momentum ? online_impl<true, true>(layers, a) : online_impl<true, false>(layers, a);
 }
 float online_portable(std::vector<Layer>& layers, const OnlineArgs& a) {
-  return a.rule.momentum ? online_impl<true>(layers, a) : online_impl<false>(layers, a);
+  return a.rule.momentum ? online_impl<false, true>(layers, a) : online_impl<false, false>(layers, a);
 }
 
 template <bool Offset, bool Plus>
 NETS_AVX512_TARGET float gradient_avx512(std::vector<Layer>& layers, const GradientArgs& a) {
-  return gradient_impl<Offset, Plus>(layers, a);
+  return gradient_impl<true, Offset, Plus>(layers, a);
 }
 template <bool Offset, bool Plus>
 float gradient_portable(std::vector<Layer>& layers, const GradientArgs& a) {
-  return gradient_impl<Offset, Plus>(layers, a);
+  return gradient_impl<false, Offset, Plus>(layers, a);
 }
 
 #undef NETS_AVX512_TARGET
@@ -527,6 +575,25 @@ std::unique_ptr<LayeredNet> LayeredNet::plan(const Network& net, std::string* wh
   return plan;
 }
 
+size_t LayeredNet::gathered_row() const { return static_cast<size_t>(layers_[0].m) * layers_[0].np; }
+
+const float* LayeredNet::gathered_inputs(const PatternData& patterns) {
+  const Layer& first = layers_[0];
+  const size_t size = gathered_row() * static_cast<size_t>(patterns.count);
+  // Up to 16 MB; a larger set is gathered pattern by pattern.
+  if (first.dense || size > (16u << 20) / sizeof(float)) return nullptr;
+  // The same patterns as before, value for value: the cache holds.
+  if (cached_input_.size() == patterns.input.size() && !gathered_.empty() &&
+      std::memcmp(cached_input_.data(), patterns.input.data(), sizeof(float) * cached_input_.size()) == 0)
+    return gathered_.data();
+  cached_input_ = patterns.input;
+  gathered_.resize(size);
+  for (int p = 0; p < patterns.count; ++p)
+    layered_detail::gather_portable(patterns.input_of(p), first.src_t.data(), gathered_.data() + p * gathered_row(),
+                                    static_cast<int>(gathered_row()));
+  return gathered_.data();
+}
+
 bool LayeredNet::fits(const Network& net) const {
   return net.link_begin == link_begin_ && net.link_src == link_src_ && net.act_func == act_func_ &&
          net.out_func == out_func_ && net.special == special_ && net.contexts.empty();
@@ -537,7 +604,7 @@ float LayeredNet::online_cycle(Network& net, NetState& state, const PatternData&
   using namespace layered_detail;
   const float* changes = rule.momentum ? change : nullptr;
   for (Layer& ly : layers_) load_layer(ly, net, changes, net.unit_count);
-  const OnlineArgs args{&patterns, &order, rule};
+  const OnlineArgs args{&patterns, &order, rule, gathered_inputs(patterns), gathered_row()};
   const float sse = avx512_ ? online_avx512(layers_, args) : online_portable(layers_, args);
   for (Layer& ly : layers_) {
     for (int j = 0; j < ly.n; ++j) {
@@ -569,7 +636,7 @@ float LayeredNet::gradient(const Network& net, NetState& state, const PatternDat
       for (int i = 0; i < ly.m; ++i) g[i * ly.np + j] = slope[net.unit_count + ly.first_link[j] + i];
     }
   }
-  const GradientArgs args{&patterns, &order, rule, &slopes};
+  const GradientArgs args{&patterns, &order, rule, &slopes, gathered_inputs(patterns), gathered_row()};
   float error;
   if (avx512_) {
     error = rule.prime_offset ? (rule.plus ? gradient_avx512<true, true>(layers_, args)

@@ -84,7 +84,12 @@ class LayeredNet {
 
  private:
   LayeredNet() = default;
+  // A first layer that is not dense reads its inputs through a gather; the
+  // gathered values of every pattern are kept while the patterns stay the same.
+  const float* gathered_inputs(const PatternData& patterns);
+  size_t gathered_row() const;
   bool avx512_ = false;
+  std::vector<float> cached_input_, gathered_;
   // The structure the plan was made from.
   std::vector<int> link_begin_, link_src_;
   std::vector<ActFunc> act_func_;
