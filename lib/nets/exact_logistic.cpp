@@ -75,7 +75,9 @@ NETS_AVX512 __m256 exp8_float(__m512d x, __mmask8& ok) {
   const __m256 below = _mm512_cvtpd_ps(_mm512_mul_pd(e, _mm512_set1_pd(1.0 - kMargin)));
   const __m256 above = _mm512_cvtpd_ps(_mm512_mul_pd(e, _mm512_set1_pd(1.0 + kMargin)));
   // Rounding is monotonic: where both ends round alike, so does the exact exp.
-  ok = static_cast<__mmask8>(_mm256_cmp_ps_mask(below, above, _CMP_EQ_OQ) | high | low);
+  // Not a number: min and max gave a number, libm is asked.
+  ok = static_cast<__mmask8>((_mm256_cmp_ps_mask(below, above, _CMP_EQ_OQ) | high | low) &
+                             _mm512_cmp_pd_mask(x, x, _CMP_ORD_Q));
   __m256 v = _mm256_mask_blend_ps(high, below, _mm256_set1_ps(3.40282347e38f));
   return _mm256_mask_blend_ps(low, v, _mm256_setzero_ps());
 }

@@ -67,12 +67,13 @@ struct LayeredNet::Layer {
   using Floats = layered_detail::Floats;
   int n = 0, np = 0;  // units, padded to the vector width
   int m = 0, mp = 0;  // links per unit, padded
-  bool dense = true;             // every unit reads the whole layer before, in its order
+  bool dense = true;             // every unit reads the same sources (each once), in the same order
   bool hidden_sources = false;   // the layer before is hidden: errors go back, memory-order copy kept
   enum class Act { Logistic, TanH, PerUnit } act_kind = Act::PerUnit;
   std::vector<int> units;        // network index by position
   std::vector<int> first_link;   // network link index of each unit's first link
   std::vector<ActFunc> act_func;
+  std::vector<int> perm;         // dense: link i's source's position in the layer before
   std::vector<int> src_t;        // m × np, not dense: the source's position in the layer before
   std::vector<int> src_c;        // n × mp, not dense with hidden sources: the same in memory order
   Floats wt, ct;                 // m × np: weight and previous change of link i of unit j at i * np + j
@@ -82,7 +83,10 @@ struct LayeredNet::Layer {
   Floats delta, learn, active;   // active: all bits set where the unit learns in this pattern
   Floats err;                    // hidden layers: the error handed back by the next layer
   Floats xg;                     // m × np, not dense: each link's source output
-  const float* xs = nullptr;     // not dense: xg, or the first layer's row of the pattern in the cache
+  Floats xp;                     // dense: link i's source output
+  // The source outputs the forward pass and the steps read: xp (dense, one
+  // per link), else xg or the first layer's row of the pattern in the cache.
+  const float* xs = nullptr;
   Floats tanh_in;                // TanH: net + bias
   bool all_active = true;
 };
@@ -94,14 +98,14 @@ using Layer = LayeredNet::Layer;
 // A layer's net inputs and outputs from the outputs x of the layer before.
 // Each lane is one unit's sum over its links in memory order, as SNNS sums.
 template <int B>
-NETS_INLINE void sum_block(const Layer& ly, const float* x, int b0, float* s) {
+NETS_INLINE void sum_block(const Layer& ly, int b0, float* s) {
   V acc[B];
   for (int b = 0; b < B; ++b) acc[b] = V{};
   const int np = ly.np;
   if (ly.dense) {
     for (int i = 0; i < ly.m; ++i) {
       const float* wr = ly.wt.data() + i * np + b0 * kWidth;
-      const float xi = x[i];  // a scalar operand acts on every lane
+      const float xi = ly.xs[i];  // a scalar operand acts on every lane
       for (int b = 0; b < B; ++b) acc[b] = acc[b] + load(wr + b * kWidth) * xi;
     }
   } else {
@@ -128,7 +132,10 @@ void gather_portable(const float* x, const int* src, float* g, int n) {
 template <bool Avx512>
 NETS_INLINE void forward_layer(Layer& ly, const float* x, const float* gathered) {
   const int np = ly.np;
-  if (!ly.dense) {
+  if (ly.dense) {
+    for (int i = 0; i < ly.m; ++i) ly.xp[i] = x[ly.perm[i]];
+    ly.xs = ly.xp.data();
+  } else {
     if (gathered) {
       ly.xs = gathered;
     } else {
@@ -139,11 +146,11 @@ NETS_INLINE void forward_layer(Layer& ly, const float* x, const float* gathered)
   float* s = ly.net.data();
   const int blocks = np / kWidth;
   int b0 = 0;
-  for (; b0 + 4 <= blocks; b0 += 4) sum_block<4>(ly, x, b0, s);
+  for (; b0 + 4 <= blocks; b0 += 4) sum_block<4>(ly, b0, s);
   switch (blocks - b0) {
-    case 3: sum_block<3>(ly, x, b0, s); break;
-    case 2: sum_block<2>(ly, x, b0, s); break;
-    case 1: sum_block<1>(ly, x, b0, s); break;
+    case 3: sum_block<3>(ly, b0, s); break;
+    case 2: sum_block<2>(ly, b0, s); break;
+    case 1: sum_block<1>(ly, b0, s); break;
     default: break;
   }
   float* out = ly.out.data();
@@ -160,20 +167,25 @@ NETS_INLINE void forward_layer(Layer& ly, const float* x, const float* gathered)
   }
 }
 
-// err[i] += w[k][i] * delta[k] for the layer's units k from the last to the
-// first (the backward pass's order), with the weights as they are now.
-// Dense layers: B vectors of err from b0 on, held in registers over k.
+// err[src] += w[k][i] * delta[k] for the layer's units k from the last to
+// the first (the backward pass's order), with the weights as they are now;
+// err is 0 before (only this layer hands errors to the one before).
+// Dense layers: B vectors of sums by link position from b0 on, held in
+// registers over k, then each put at its source.
 template <int B>
 NETS_INLINE void hand_back_block(const Layer& ly, float* err, int b0) {
   V e[B];
-  for (int b = 0; b < B; ++b) e[b] = load(err + (b0 + b) * kWidth);
+  for (int b = 0; b < B; ++b) e[b] = V{};
   for (int k = ly.n - 1; k >= 0; --k) {
     if (ly.active[k] == 0.0f) continue;
     const float* wr = ly.w.data() + k * ly.mp + b0 * kWidth;
     const float d = ly.delta[k];
     for (int b = 0; b < B; ++b) e[b] = e[b] + load(wr + b * kWidth) * d;
   }
-  for (int b = 0; b < B; ++b) store(err + (b0 + b) * kWidth, e[b]);
+  alignas(64) float sums[B * kWidth];
+  for (int b = 0; b < B; ++b) store(sums + b * kWidth, e[b]);
+  const int end = std::min(ly.m, (b0 + B) * kWidth);
+  for (int i = b0 * kWidth; i < end; ++i) err[ly.perm[i]] = sums[i - b0 * kWidth];
 }
 
 NETS_INLINE void hand_back(const Layer& ly, float* err) {
@@ -227,7 +239,7 @@ NETS_INLINE void update_links(Layer& ly, const float* x, float mu) {
     float* wr = ly.wt.data() + i * np;
     float* cr = ly.ct.data() + i * np;
     if (ly.dense) {
-      const float xi = x[i];
+      const float xi = ly.xs[i];
       for (int b = 0; b < np; b += kWidth) step_lanes<Momentum>(ly, wr, cr, b, xi, mu);
     } else {
       const float* xr = ly.xs + i * np;
@@ -243,11 +255,11 @@ NETS_INLINE void update_links(Layer& ly, const float* x, float mu) {
     if (ly.dense) {
       for (int i = 0; i < ly.mp; i += kWidth) {
         if constexpr (Momentum) {
-          const V cv = learn * load(x + i) + mu * load(cr + i);
+          const V cv = learn * load(ly.xs + i) + mu * load(cr + i);
           store(cr + i, cv);
           store(wr + i, load(wr + i) + cv);
         } else {
-          store(wr + i, load(wr + i) + learn * load(x + i));
+          store(wr + i, load(wr + i) + learn * load(ly.xs + i));
         }
       }
     } else {
@@ -271,14 +283,14 @@ NETS_INLINE void slope_lanes(Layer& ly, float* gr, int b, X xv) {
   store(gr + b, ly.all_active ? sum : (load_mask(ly.active.data() + b) ? sum : load(gr + b)));
 }
 
-NETS_INLINE void add_slopes(Layer& ly, const float* x, float* gt, float* gb) {
+NETS_INLINE void add_slopes(Layer& ly, float* gt, float* gb) {
   const int np = ly.np;
   for (int j = 0; j < ly.n; ++j)
     if (ly.active[j] != 0.0f) gb[j] = gb[j] + ly.learn[j];
   for (int i = 0; i < ly.m; ++i) {
     float* gr = gt + i * np;
     if (ly.dense) {
-      const float xi = x[i];
+      const float xi = ly.xs[i];
       for (int b = 0; b < np; b += kWidth) slope_lanes(ly, gr, b, xi);
     } else {
       const float* xr = ly.xs + i * np;
@@ -407,7 +419,7 @@ NETS_INLINE float gradient_impl(std::vector<Layer>& layers, const GradientArgs& 
         }
       }
       Floats& g = (*a.slopes)[L];
-      add_slopes(ly, L == 0 ? x : layers[L - 1].out.data(), g.data(), g.data() + ly.m * ly.np);
+      add_slopes(ly, g.data(), g.data() + ly.m * ly.np);
       if (ly.hidden_sources) hand_back(ly, layers[L - 1].err.data());
     }
     error = error + e;
@@ -537,15 +549,23 @@ std::unique_ptr<LayeredNet> LayeredNet::plan(const Network& net, std::string* wh
     ly.m = net.link_begin[u0 + 1] - net.link_begin[u0];
     ly.mp = padded(ly.m);
     ly.hidden_sources = L > 1;
-    const std::vector<int>& before = members[L - 1];
     for (int u : ly.units) {
       const int begin = net.link_begin[u];
       if (net.link_begin[u + 1] - begin != ly.m) return refuse("units of one layer with different numbers of links");
       ly.first_link.push_back(begin);
       ly.act_func.push_back(net.act_func[u]);
-      if (ly.m != static_cast<int>(before.size())) ly.dense = false;
       for (int i = 0; i < ly.m && ly.dense; ++i)
-        if (net.link_src[begin + i] != before[i]) ly.dense = false;
+        if (net.link_src[begin + i] != net.link_src[ly.first_link[0] + i]) ly.dense = false;
+    }
+    if (ly.dense) {  // and no source twice
+      std::vector<char> seen(members[L - 1].size(), 0);
+      for (int i = 0; i < ly.m; ++i) {
+        const int pos = position[net.link_src[ly.first_link[0] + i]];
+        if (seen[pos]) ly.dense = false;
+        seen[pos] = 1;
+        ly.perm.push_back(pos);
+      }
+      if (ly.dense) ly.xp.assign(ly.m);
     }
     const bool all_logistic = std::all_of(ly.act_func.begin(), ly.act_func.end(), [](ActFunc f) { return f == ActFunc::Logistic; });
     const bool all_tanh = std::all_of(ly.act_func.begin(), ly.act_func.end(), [](ActFunc f) { return f == ActFunc::TanH; });
@@ -592,6 +612,18 @@ const float* LayeredNet::gathered_inputs(const PatternData& patterns) {
     layered_detail::gather_portable(patterns.input_of(p), first.src_t.data(), gathered_.data() + p * gathered_row(),
                                     static_cast<int>(gathered_row()));
   return gathered_.data();
+}
+
+std::string LayeredNet::summary() const {
+  std::string text = std::to_string(link_begin_.size() - 1 - [this] {
+    size_t units = 0;
+    for (const Layer& ly : layers_) units += static_cast<size_t>(ly.n);
+    return units;
+  }()) + " inputs";
+  for (const Layer& ly : layers_)
+    text += " -> " + std::to_string(ly.n) + " (" + std::to_string(ly.m) + " links each, " +
+            (ly.dense ? "dense" : "gathered") + ")";
+  return text;
 }
 
 bool LayeredNet::fits(const Network& net) const {

@@ -67,6 +67,8 @@ class LayeredNet {
   // Whether the net still has the structure the plan was made from (units,
   // links, functions, special marks); a learning function plans again when not.
   bool fits(const Network& net) const;
+  // The layers as "35 inputs -> 10 (35 links each, dense) -> 26 (...)".
+  std::string summary() const;
 
   // One cycle of the online rule over `order`: what backprop.cpp's
   // online_cycle gives, bit for bit (weights, biases, `change`, the state of

@@ -34,7 +34,10 @@ float RpropFunction::train_cycle(Network& net, NetState& state, const PatternDat
     std::fill(step_.begin(), step_.end(), 0.0f);
     std::fill(slope_.begin(), slope_.end(), 0.0f);
   }
-  const float error = ff_gradient(net, state, patterns, order, FfGradientRule{}, slope_.data(), acc_);
+  if (!reference_ && (!layered_ || !layered_->fits(net))) layered_ = LayeredNet::plan(net);
+  const float error = layered_ && !reference_
+                          ? layered_->gradient(net, state, patterns, order, GradientRule{}, slope_.data())
+                          : ff_gradient(net, state, patterns, order, FfGradientRule{}, slope_.data(), acc_);
   // MODI_rprop: hidden units, then outputs; a special unit's state moves on
   // but its bias and weights stay.
   auto update_unit_params = [&](int u) {

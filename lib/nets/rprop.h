@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "lib/nets/layered.h"
 #include "lib/nets/learning_function.h"
 
 namespace nets {
@@ -27,7 +28,10 @@ struct FfRpropOptions {
 
 class RpropFunction : public LearningFunction {
  public:
-  explicit RpropFunction(const FfRpropOptions& options) : options_(options) {}
+  // Layered nets sum their slopes through layered.h (the same sums bit for
+  // bit); reference: always ff_gradient's loop (for tests).
+  explicit RpropFunction(const FfRpropOptions& options, bool reference = false)
+      : options_(options), reference_(reference) {}
   const char* name() const override { return "Rprop"; }
   float train_cycle(Network& net, NetState& state, const PatternData& patterns,
                     const std::vector<int>& order) override;
@@ -42,6 +46,8 @@ class RpropFunction : public LearningFunction {
 
  private:
   FfRpropOptions options_;
+  bool reference_;
+  std::unique_ptr<LayeredNet> layered_;
   // initializeRprop runs when "net modified", "network initialised" or
   // "learning function changed" is set: all true for a new function.
   bool needs_init_ = true;
