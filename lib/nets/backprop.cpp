@@ -28,7 +28,7 @@ void check(const char* function, const Network& net, const PatternData& patterns
 // The derivative each backward pass multiplies by; BackpropMomentum adds its
 // flat spot term to it (a float sum).
 inline float slope_factor(const Network& net, const NetState& st, int u, const std::optional<float>& flat_spot) {
-  const float d = derivative(net.act_func[u], st.act[u]);
+  const float d = unit_derivative(net, st, u);
   return flat_spot ? d + *flat_spot : d;
 }
 
@@ -212,10 +212,10 @@ float batch_backward(const Network& net, const NetState& st, const float* target
     const float devit = target[k] - st.out[o];
     if (std::fabs(devit) <= dmax) continue;
     sum = sum + devit * devit;
-    sum_unit(o, devit * derivative(net.act_func[o], st.act[o]));
+    sum_unit(o, devit * unit_derivative(net, st, o));
   }
   for (auto it = net.hidden.rbegin(); it != net.hidden.rend(); ++it)
-    sum_unit(*it, derivative(net.act_func[*it], st.act[*it]) * err[*it]);
+    sum_unit(*it, unit_derivative(net, st, *it) * err[*it]);
   return sum;
 }
 

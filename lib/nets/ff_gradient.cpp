@@ -45,7 +45,7 @@ float ff_gradient_pass(const Network& net, NetState& state, const PatternData& p
       const float d = target[k] - out[o];
       if (std::fabs(d) <= dmax) continue;
       e = e + d * d;
-      const float delta = ff_output_signal<Offset>(d, derivative(net.act_func[o], state.act[o]));
+      const float delta = ff_output_signal<Offset>(d, unit_derivative(net, state, o));
       const float sd = Plus ? delta : -delta;
       slope[o] = slope[o] + sd;
       // Every source gets the signal in SNNS; only hidden ones read it.
@@ -57,7 +57,7 @@ float ff_gradient_pass(const Network& net, NetState& state, const PatternData& p
     }
     for (int k = n_hid - 1; k >= 0; --k) {
       const int h = net.hidden[k];
-      const float delta = ff_hidden_signal<Offset>(derivative(net.act_func[h], state.act[h]), acc[h]);
+      const float delta = ff_hidden_signal<Offset>(unit_derivative(net, state, h), acc[h]);
       const float sd = Plus ? delta : -delta;
       slope[h] = slope[h] + sd;
       for (int l = begin[h]; l < begin[h + 1]; ++l) {

@@ -334,7 +334,7 @@ NETS_INLINE float online_impl(std::vector<Layer>& layers, const OnlineArgs& a) {
       }
       reinterpret_cast<std::uint32_t&>(top.active[k]) = ~0u;
       sum = sum + devit * devit;
-      float factor = derivative(top.act_func[k], top.out[k]);
+      float factor = derivative(top.act_func[k], top.out[k], top.net[k], top.bias[k]);
       if (Momentum) factor = factor + r.flat_spot;
       top.delta[k] = devit * factor;
     }
@@ -342,7 +342,7 @@ NETS_INLINE float online_impl(std::vector<Layer>& layers, const OnlineArgs& a) {
       Layer& ly = layers[L];
       if (L < count - 1) {
         for (int j = 0; j < ly.n; ++j) {
-          float factor = derivative(ly.act_func[j], ly.out[j]);
+          float factor = derivative(ly.act_func[j], ly.out[j], ly.net[j], ly.bias[j]);
           if (Momentum) factor = factor + r.flat_spot;
           ly.delta[j] = factor * ly.err[j];
         }
@@ -401,7 +401,7 @@ NETS_INLINE float gradient_impl(std::vector<Layer>& layers, const GradientArgs& 
       }
       reinterpret_cast<std::uint32_t&>(top.active[k]) = ~0u;
       e = e + d * d;
-      const float deriv = derivative(top.act_func[k], top.out[k]);
+      const float deriv = derivative(top.act_func[k], top.out[k], top.net[k], top.bias[k]);
       const float delta =
           Offset ? static_cast<float>(d * (static_cast<double>(deriv) + 0.1)) : d * deriv;
       top.delta[k] = delta;
@@ -411,7 +411,7 @@ NETS_INLINE float gradient_impl(std::vector<Layer>& layers, const GradientArgs& 
       Layer& ly = layers[L];
       if (L < count - 1) {
         for (int j = 0; j < ly.n; ++j) {
-          const float deriv = derivative(ly.act_func[j], ly.out[j]);
+          const float deriv = derivative(ly.act_func[j], ly.out[j], ly.net[j], ly.bias[j]);
           const float delta =
               Offset ? static_cast<float>((static_cast<double>(deriv) + 0.1) * ly.err[j]) : deriv * ly.err[j];
           ly.delta[j] = delta;
@@ -501,6 +501,7 @@ std::unique_ptr<LayeredNet> LayeredNet::plan(const Network& net, std::string* wh
   for (int u = 0; u < net.unit_count; ++u) {
     if (net.special[u]) return refuse("special (si/so) units");
     if (net.out_func[u] != OutFunc::Identity) return refuse("an output function other than Out_Identity");
+    if (net_kind(net.act_func[u]) != NetKind::Sum) return refuse("an activation function whose net input is not the weighted sum");
   }
   for (int u : net.inputs)
     if (net.link_begin[u + 1] != net.link_begin[u]) return refuse("input units with links");

@@ -161,7 +161,7 @@ struct RefNet {
     for (int h : hidden) update(h);
     for (int o : outputs) update(o);
   }
-  float deriv(const RefUnit& u) const { return derivative(u.act_func, u.act); }
+  float deriv(const RefUnit& u) const { return derivative(u.act_func, u.act, 0.0f, 0.0f); }  // no function here reads the net input
 };
 
 // propagateNetBackwardRprop (offset false, into value_c, no tolerance),
