@@ -122,13 +122,13 @@ struct Ref {
       const float d = target[k] - o.out;
       if (std::fabs(d) <= p.dmax) continue;
       e = e + d * d;
-      float deriv = derivative(o.f, o.act);
+      float deriv = derivative(o.f, o.act, 0.0f, 0.0f);  // the nets here use no function whose derivative reads the net input
       if (rule == Momentum) deriv = deriv + p.flat;
       learn(outputs[k], d * deriv);
     }
     for (int k = static_cast<int>(hidden.size()) - 1; k >= 0; --k) {
       Unit& h = units[hidden[k]];
-      float deriv = derivative(h.f, h.act);
+      float deriv = derivative(h.f, h.act, 0.0f, 0.0f);
       if (rule == Momentum) deriv = deriv + p.flat;
       learn(hidden[k], deriv * h.error);
     }
