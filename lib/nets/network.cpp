@@ -2,6 +2,9 @@
 
 #include <stdexcept>
 #include <utility>
+#include <vector>
+
+#include "formats/error.h"
 
 namespace nets {
 namespace {
@@ -220,10 +223,44 @@ const char* act_func_name(ActFunc f) {
   return "";
 }
 
+namespace {
+
+// Whether some `sh` unit can reach itself along links (source to target).
+bool special_hidden_on_a_loop(const snns::NetworkFile& file) {
+  const int n = static_cast<int>(file.units.size());
+  std::vector<std::vector<int>> feeds(static_cast<size_t>(n));
+  for (int u = 0; u < n; ++u)
+    for (const snns::Link& link : file.units[u].links)
+      if (link.source >= 1 && link.source <= n) feeds[static_cast<size_t>(link.source - 1)].push_back(u);
+  for (int start = 0; start < n; ++start) {
+    if (file.units[start].role != snns::UnitRole::SpecialHidden) continue;
+    std::vector<char> seen(static_cast<size_t>(n), 0);
+    std::vector<int> todo = feeds[static_cast<size_t>(start)];
+    while (!todo.empty()) {
+      const int u = todo.back();
+      todo.pop_back();
+      if (u == start) return true;
+      if (seen[static_cast<size_t>(u)]) continue;
+      seen[static_cast<size_t>(u)] = 1;
+      for (int v : feeds[static_cast<size_t>(u)]) todo.push_back(v);
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 Network Network::from_file(const snns::NetworkFile& file, const std::string& name) {
   Network net;
   const int n = static_cast<int>(file.units.size());
   net.unit_count = n;
+  // SNNS's JE_ functions take every special hidden unit for a context unit;
+  // the feed-forward sort (Topological_Order and its learning functions)
+  // takes it for a hidden unit that is never trained (watch_2out.net's
+  // fixed filters). A net is read as recurrent where its own functions are
+  // JE_ ones or where a special hidden unit lies on a loop.
+  const bool recurrent = file.learning_function.rfind("JE_", 0) == 0 ||
+                         file.update_function.rfind("JE_", 0) == 0 || special_hidden_on_a_loop(file);
   net.link_begin.push_back(0);
   for (int u = 0; u < n; ++u) {
     const snns::Unit& unit = file.units[u];
@@ -236,18 +273,31 @@ Network Network::from_file(const snns::NetworkFile& file, const std::string& nam
       case snns::UnitRole::Hidden: kind = Kind::Hidden; break;
       case snns::UnitRole::Output: kind = Kind::Output; break;
       case snns::UnitRole::SpecialOutput: kind = Kind::Output; special = true; break;
-      case snns::UnitRole::SpecialHidden: kind = Kind::Context; break;
+      case snns::UnitRole::SpecialHidden:
+        kind = recurrent ? Kind::Context : Kind::Hidden;
+        special = !recurrent;
+        break;
       default:
         throw std::runtime_error(where + "unit type '" + snns::role_code(unit.role) +
                                  "' not supported");
     }
     if (!unit.site_links.empty() || !unit.sites.empty())
       throw std::runtime_error(where + "units with sites are not supported");
+    // A function we do not support is refused where the file names it.
+    auto refuse = [&](const std::runtime_error& e, const std::string& function, const snns::SourceSpot& at) {
+      if (at.line == 0) throw std::runtime_error(where + e.what());
+      throw snns::FileError(name, at.line, "unit " + std::to_string(u + 1) + ": " + e.what(), function, at.column,
+                            at.text);
+    };
     try {
       net.act_func.push_back(parse_act_func(unit.act_func));
+    } catch (const std::runtime_error& e) {
+      refuse(e, unit.act_func, unit.act_func_at);
+    }
+    try {
       net.out_func.push_back(parse_out_func(unit.out_func));
     } catch (const std::runtime_error& e) {
-      throw std::runtime_error(where + e.what());
+      refuse(e, unit.out_func, unit.out_func_at);
     }
     net.kind.push_back(kind);
     net.special.push_back(special ? 1 : 0);
@@ -298,7 +348,7 @@ void Network::store(const NetState& state, snns::NetworkFile& file) const {
       case Kind::Input: return special[u] ? snns::UnitRole::SpecialInput : snns::UnitRole::Input;
       case Kind::Output: return special[u] ? snns::UnitRole::SpecialOutput : snns::UnitRole::Output;
       case Kind::Context: return snns::UnitRole::SpecialHidden;
-      case Kind::Hidden: break;
+      case Kind::Hidden: return special[u] ? snns::UnitRole::SpecialHidden : snns::UnitRole::Hidden;
     }
     return snns::UnitRole::Hidden;
   };

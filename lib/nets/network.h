@@ -24,7 +24,7 @@ struct NetState {
 struct Network {
   int unit_count = 0;
   std::vector<Kind> kind;
-  std::vector<std::uint8_t> special;  // si/so: never trained (ELMAN.md §1.1)
+  std::vector<std::uint8_t> special;  // si/so, and sh in feed-forward nets: never trained (ELMAN.md §1.1)
   std::vector<ActFunc> act_func;
   std::vector<OutFunc> out_func;
   std::vector<float> bias;

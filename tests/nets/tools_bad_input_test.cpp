@@ -86,8 +86,13 @@ TEST_F(BadInput, UnsupportedActivationFunction) {
   std::string text = made.out;
   for (size_t at; (at = text.find("Act_TanH    ")) != std::string::npos;) text.replace(at, 12, "Act_HystStep");
   write_file(dir + "/signum.net", text);
-  expect_refused("--net " + dir + "/signum.net --patterns " + dir + "/ok.pat --learn-func JE_Rprop",
-                 "not supported: Act_HystStep");
+  // Refused where the file names it: file:line:col, the line, a caret.
+  const std::string err = expect_refused("--net " + dir + "/signum.net --patterns " + dir +
+                                             "/ok.pat --learn-func JE_Rprop",
+                                         "not supported: Act_HystStep", 3);
+  EXPECT_EQ(err.rfind(dir + "/signum.net:", 0), 0u) << err;
+  EXPECT_NE(err.find("| Act_HystStep |"), std::string::npos) << err;
+  EXPECT_NE(err.find("^"), std::string::npos) << err;
 }
 
 TEST_F(BadInput, NonElmanNet) {
