@@ -150,8 +150,9 @@ SubPatternOptions SubPatternOptions::from_snns(const std::vector<int>& args) {
 }
 
 namespace {
-// 2^28 floats (1 GiB): far beyond any SNNS pattern set, well within memory.
-constexpr std::int64_t kMaxValues = std::int64_t{1} << 28;
+// What cutting may make beyond the file's own values: 2^26 floats (256 MiB),
+// far beyond any SNNS pattern set's sub-patterns, well within memory.
+constexpr std::int64_t kMaxCutValues = std::int64_t{1} << 26;
 }  // namespace
 
 PatternData PatternData::from_set(const snns::PatternSet& set, const std::string& name,
@@ -166,6 +167,9 @@ PatternData PatternData::from_set(const snns::PatternSet& set, const std::string
   }
   Windows in, out;
   scheme(set, options, name, in, out);
+  std::int64_t file_values = 0;
+  for (const snns::Pattern& pattern : set.patterns) file_values += pattern.input.size() + pattern.output.size();
+  const std::int64_t kMaxValues = std::max(kMaxCutValues, file_values);
   const std::int64_t in_values = static_cast<std::int64_t>(set.input_units) * product(in.size);
   const std::int64_t out_values = static_cast<std::int64_t>(set.output_units) * product(out.size);
   if (in_values + out_values > kMaxValues)
@@ -192,6 +196,14 @@ PatternData PatternData::from_set(const snns::PatternSet& set, const std::string
   }
   std::vector<int> sequence;
   if (data.redistribution) {
+    // Each chunk takes every class's amount: the epoch's length is known
+    // before it is walked, and bounded like the cut below.
+    std::int64_t length = 0;
+    for (const PatternClass& pc : data.classes) length += pc.chunk_amount;
+    length *= data.global_chunks;
+    if (length * std::max(1, data.inputs + data.outputs) > kMaxValues)
+      throw std::runtime_error(name + ": class redistribution makes an epoch of " + std::to_string(length) +
+                               " patterns, more than " + std::to_string(kMaxValues) + " values");
     // Unshuffled, a class's chunk list is its patterns in file order, over and over.
     std::vector<size_t> taken(data.classes.size(), 0);
     for (int c : chunk_walk(data.classes, data.global_chunks)) {
