@@ -39,3 +39,7 @@ target_link_libraries(export PUBLIC nets snns_formats onnx)
 # survival table of a walk sweep.
 add_project_library(stats)
 target_link_libraries(stats PUBLIC snns_formats Boost::boost)
+
+# snns-batch: SNNS's batch language (batchman) and its SNNS calls over nets.
+add_project_library(batch)
+target_link_libraries(batch PUBLIC nets snns_formats cli)
