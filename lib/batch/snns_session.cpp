@@ -49,6 +49,12 @@ std::string read_file(const std::string& path) {
 
 const std::vector<int> kUnusedOrder;
 
+std::string joined(const std::vector<std::string>& names) {
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+  return list;
+}
+
 }  // namespace
 
 bool is_snns_init_function(const std::string& name) {
@@ -182,7 +188,9 @@ nets::LearningFunction& SnnsSession::learning() {
 }
 
 void SnnsSession::set_update_function(const std::string& name) {
-  nets::UpdateFunction::from_snns(name);  // refuses what we cannot run
+  const std::vector<std::string> known = nets::update_function_names();
+  if (std::find(known.begin(), known.end(), name) == known.end())
+    throw std::runtime_error("update function not supported: " + name + " (supported: " + joined(known) + ")");
   if (name == update_name_) return;
   update_name_ = name;
   update_requested_ = true;
@@ -202,9 +210,7 @@ nets::NetUpdate& SnnsSession::net_update() {
 void SnnsSession::set_init_function(const std::string& name, const std::vector<float>& params) {
   const std::vector<std::string> known = nets::init_function_names();
   if (std::find(known.begin(), known.end(), name) == known.end()) {
-    std::string list;
-    for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
-    throw std::runtime_error("init function not supported: " + name + " (supported: " + list + ")");
+    throw std::runtime_error("init function not supported: " + name + " (supported: " + joined(known) + ")");
   }
   init_name_ = name;
   init_params_ = params;
