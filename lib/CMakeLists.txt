@@ -39,3 +39,8 @@ target_link_libraries(export PUBLIC nets snns_formats onnx)
 # survival table of a walk sweep.
 add_project_library(stats)
 target_link_libraries(stats PUBLIC snns_formats Boost::boost)
+
+# SNNS's batch language (batchman): lexer, parser, interpreter, and the
+# interface to the SNNS calls.
+add_project_library(batch)
+target_link_libraries(batch PUBLIC nets snns_formats)

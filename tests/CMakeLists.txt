@@ -79,6 +79,9 @@ add_suite(viewer sim WHOLE TOOLS ode-runner)
 add_suite(beyond pipeline WHOLE LIBS snns_formats TOOLS ode-teacher elman-net elman-train ode-runner snns-fmt survival-table)
 # unit: Wilson intervals, Fisher exact tests and survival-table.
 add_suite(stats unit LIBS stats TOOLS survival-table)
+# unit: the batch language (lexer, parser, interpreter); interop: batchman's golden programs.
+add_suite(batch unit LIBS batch cli TOOLS snns-batch)
+add_suite(batch_interop interop LIBS batch cli TOOLS snns-batch)
 # unit: samples/sweep-merge.sh on parts the tests write.
 add_suite(sweep unit)
 # cluster: a small sweep through GNU parallel over ssh and a Slurm job array,

@@ -8,7 +8,7 @@ foreach(src ${FUZZ_TARGETS})
   get_filename_component(target ${src} NAME_WE)
   string(REGEX REPLACE "_fuzz$" "" corpus ${target})
   add_executable(${target}_replay ${CMAKE_CURRENT_LIST_DIR}/replay_main.cpp ${src})
-  target_link_libraries(${target}_replay PRIVATE cli nets snns_formats)
+  target_link_libraries(${target}_replay PRIVATE cli nets snns_formats batch)
   add_test(NAME fuzz_replay_${corpus}
            COMMAND ${target}_replay ${CMAKE_CURRENT_LIST_DIR}/corpus/${corpus} ${SHARED_DIR})
   set_tests_properties(fuzz_replay_${corpus} PROPERTIES LABELS unit)
