@@ -43,4 +43,4 @@ target_link_libraries(stats PUBLIC snns_formats Boost::boost)
 # SNNS's batch language (batchman): lexer, parser, interpreter, and the
 # interface to the SNNS calls.
 add_project_library(batch)
-target_link_libraries(batch PUBLIC nets snns_formats)
+target_link_libraries(batch PUBLIC nets snns_formats cli)

@@ -295,8 +295,11 @@ Value Interpreter::binary(BinaryOp op, const Value& a, const Value& b, Position 
     case BinaryOp::Add:
       if (ints) return Value::integer(wrap(static_cast<long long>(a.as_int()) + b.as_int()));
       if (numbers) return Value::real(a.as_float() + b.as_float());
-      if ((numeric(a) || a.type() == Type::String) && (numeric(b) || b.type() == Type::String))
-        return Value::string(join_text(a) + join_text(b));
+      if ((numeric(a) || a.type() == Type::String) && (numeric(b) || b.type() == Type::String)) {
+        std::string joined = join_text(a) + join_text(b);
+        if (options_.max_string > 0 && joined.size() > options_.max_string) throw StepBudgetExceeded();
+        return Value::string(std::move(joined));
+      }
       refuse(op, pos);
     case BinaryOp::Sub:
     case BinaryOp::Mul:

@@ -24,7 +24,7 @@ class RunError : public snns::FileError {
   int status_;
 };
 
-// The fuzz target's bound on a run (InterpreterOptions::max_steps).
+// The fuzz target's bound on a run (InterpreterOptions::max_steps, max_string).
 class StepBudgetExceeded : public std::runtime_error {
  public:
   StepBudgetExceeded() : std::runtime_error("step budget exceeded") {}
@@ -34,6 +34,9 @@ struct InterpreterOptions {
   // Statements and loop tests a run may take; 0 is no bound (every normal
   // run: batchman's loops run as long as the program says).
   long max_steps = 0;
+  // The longest string '+' may build (0: no bound); a longer one throws
+  // StepBudgetExceeded. The fuzz target's: `s := s + s` in a loop doubles.
+  size_t max_string = 0;
   // execute() runs its command through /bin/sh; without this it is an error.
   bool allow_execute = true;
   // Polled before each statement: a signal's number once it came, else 0.

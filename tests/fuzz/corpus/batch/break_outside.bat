@@ -1,0 +1,4 @@
+print(1)
+break
+print(2)
+continue

@@ -1,0 +1,1 @@
+while TRUE do x := 1 endwhile

@@ -1,0 +1,4 @@
+a := (1 + 
+for i = 1 do
+endwhile
+b := "unterminated

@@ -1,0 +1,1 @@
+q := undefined_var

@@ -1,0 +1,3 @@
+n := 1
+while n < 100 do n := n * 3 endwhile
+print(n)
