@@ -55,6 +55,8 @@ add_suite(formats unit LIBS snns_formats cli TOOLS snns-fmt)
 add_suite(formats_interop interop LIBS snns_formats cli TOOLS snns-fmt)
 add_suite(nets unit LIBS nets cli TOOLS elman-net elman-train elman-test)
 add_suite(nets_interop interop LIBS nets cli TOOLS elman-net elman-train elman-test)
+add_suite(batch unit LIBS batch cli TOOLS snns-batch)
+add_suite(batch_interop interop LIBS batch cli TOOLS snns-batch elman-train)
 add_suite(robot unit LIBS robot nets cli TOOLS ode-teacher ode-runner)
 add_suite(robot_sim sim LIBS robot nets cli TOOLS ode-teacher ode-runner)
 add_suite(control unit LIBS control TOOLS ode-runner)
@@ -79,9 +81,6 @@ add_suite(viewer sim WHOLE TOOLS ode-runner)
 add_suite(beyond pipeline WHOLE LIBS snns_formats TOOLS ode-teacher elman-net elman-train ode-runner snns-fmt survival-table)
 # unit: Wilson intervals, Fisher exact tests and survival-table.
 add_suite(stats unit LIBS stats TOOLS survival-table)
-# unit: the batch language (lexer, parser, interpreter); interop: batchman's golden programs.
-add_suite(batch unit LIBS batch cli TOOLS snns-batch)
-add_suite(batch_interop interop LIBS batch cli TOOLS snns-batch)
 # unit: samples/sweep-merge.sh on parts the tests write.
 add_suite(sweep unit)
 # cluster: a small sweep through GNU parallel over ssh and a Slurm job array,
