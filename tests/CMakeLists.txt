@@ -50,7 +50,7 @@ endfunction()
 # unit: small cases written in the tests themselves.
 # interop: compares with SNNS's own output in ../shared, read at run time.
 # sim: physics runs of a few simulated seconds.
-add_suite(cli unit LIBS cli TOOLS snns-fmt ode-teacher ode-runner elman-net elman-train elman-test elman-export)
+add_suite(cli unit LIBS cli TOOLS snns-fmt ode-teacher ode-runner elman-net elman-train elman-test elman-export snns-batch)
 add_suite(formats unit LIBS snns_formats cli TOOLS snns-fmt)
 add_suite(formats_interop interop LIBS snns_formats cli TOOLS snns-fmt)
 add_suite(nets unit LIBS nets cli TOOLS elman-net elman-train elman-test)

@@ -12,7 +12,7 @@ namespace {
 namespace fs = std::filesystem;
 
 const char* const kTools[] = {"snns-fmt",    "elman-net",  "elman-train", "elman-test",
-                               "elman-export", "ode-teacher", "ode-runner"};
+                               "elman-export", "ode-teacher", "ode-runner",  "snns-batch"};
 
 std::string man_page(const std::string& tool) { return test_support::tool_path("man/" + tool + ".1"); }
 
