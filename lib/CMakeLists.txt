@@ -40,6 +40,7 @@ target_link_libraries(export PUBLIC nets snns_formats onnx)
 add_project_library(stats)
 target_link_libraries(stats PUBLIC snns_formats Boost::boost)
 
-# snns-batch: SNNS's batch language (batchman) and its SNNS calls over nets.
+# snns-batch: SNNS's batch language (batchman): lexer, parser, interpreter,
+# and its SNNS calls over nets.
 add_project_library(batch)
 target_link_libraries(batch PUBLIC nets snns_formats cli)
