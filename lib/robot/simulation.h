@@ -5,8 +5,16 @@
 // all-zero pose (so that ODE's zero angle is "leg straight down, paw level"),
 // then moved to the start pose. Contacts per KNOWN-GOOD §6: dContactApprox1
 // with soft ERP/CFM derived from the per-point stiffness and damping and the
-// step; the robot's geoms in their own simple space, the floor in a hash
-// space, collided with dSpaceCollide2 (no self-collision).
+// step; the robot's geoms in their own simple space, collided with the floor
+// by a broad phase of our own (no self-collision).
+//
+// The implementation, by concept: simulation.cpp builds the world,
+// simulation_floor.cpp the floor and its broad phase, simulation_contacts.cpp
+// the contact joints, simulation_motors.cpp the motors and their speculative
+// rows, simulation_step.cpp a physics step (and its splitting),
+// simulation_sensors.cpp what is read back; simulation_ode.h, private to
+// them, holds the ODE objects. Why the defaults are what they are, measured:
+// docs/physics.md.
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -51,20 +59,17 @@ Solver solver_by_name(const std::string& name);
 // solved again with the limits only when a motor needed more than its τmax.
 // The answer is the same (an unbounded solution within the limits solves the
 // bounded problem too; the solution is unique), but ODE factors unbounded
-// rows in one go instead of adding them one by one: the teacher walk is 1.32x
-// cheaper with the corners at 5 ms, 1.13x with the sole (teacher_bench), and
-// undisturbed it never needs the second solve. Boxed: the limits always.
+// rows in one go instead of adding them one by one, which is cheaper
+// (docs/physics.md). Boxed: the limits always.
 enum class MotorRows { Boxed, Speculative };
 // "boxed" or "speculative"; throws std::invalid_argument otherwise.
 MotorRows motor_rows_by_name(const std::string& name);
 
 struct SimulationOptions {
   // s, one solver step; 4 to a 50 ms control step. With the sole contact and
-  // split_failed_steps, 12.5 ms holds on every disturbance of the robustness
-  // table, survives each as often as the physics before (45 cells, no
-  // two-sided Fisher p below 0.15; 10 ms: 0.065) and walks the teacher 1.2x
-  // cheaper than 10 ms. With the corners, 10 ms diverges on rough floors and
-  // 5 ms is the longest that holds (README, "Simulation speed").
+  // split_failed_steps, 12.5 ms survives every disturbance as often as the
+  // physics before (corners, 5 ms, the longest step that held with them) and
+  // costs less than 10 ms (docs/physics.md).
   double physics_step = 0.0125;
   Solver solver = Solver::Step;
   MotorRows motor_rows = MotorRows::Speculative;  // dWorldStep only
