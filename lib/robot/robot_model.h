@@ -48,19 +48,12 @@ PawContact paw_contact_by_name(const std::string& name);
 // Contact and solver parameters (KNOWN-GOOD §6).
 struct ContactModel {
   // Sole: the same support (tipping and spin bounds of the whole sole) at
-  // half the rows. With it the default physics (12.5 ms, simulation.h) and
-  // the Powell table (teacher.h) walk the 300 s teacher in 0.16 of the CPU
-  // time that Corners at 5 ms took (median of five paired runs), 22.137 m
-  // against 22.170 m, and survive every disturbance of the robustness table
-  // as often as Corners did (45 cells, no two-sided Fisher p below 0.15;
-  // README, "Simulation speed"). Corners: the physics before.
+  // half the rows, so the same walks at a fraction of the cost
+  // (docs/physics.md). Corners: the physics before.
   PawContact paw_contact = PawContact::Sole;
-  // Contact points per geom pair. With Corners, 1 or 2 points step 2.7x /
-  // 1.8x cheaper and walk the same on a flat floor (distance within 0.2%),
-  // but a paw on fewer points rolls over more easily: with 2, 5 N·s pushes
-  // topple 13 of 20 teacher walks (4 points: 8 of 20); with 1 (at 10 ms),
-  // even 3 N·s pushes topple 7 of 20 (README, "Simulation speed"). Sole
-  // needs all 4 to see the sole's extent.
+  // Contact points per geom pair. With Corners, fewer points are cheaper but
+  // a paw on them rolls over more easily under pushes (docs/physics.md);
+  // Sole needs all 4 to see the sole's extent.
   int max_points = 4;
   double friction = 1.0;          // Coulomb mu (dContactApprox1: a ratio, not newtons)
   double stiffness = 1e5;         // kp per point, N/m

@@ -5,7 +5,7 @@
 // tips (centre of pressure inside the sole: |torque| <= half-width x normal
 // force about each sole axis) or spins. ODE solves this as 6 constraint rows
 // where the corners cost 12 (4 points x normal and two friction rows), and
-// the rows it adds are the solver's cost (README, "Simulation speed").
+// the rows it adds are the solver's cost (docs/physics.md).
 // Pure geometry: the simulation turns the result into an ODE contact with
 // rolling friction.
 #include <optional>

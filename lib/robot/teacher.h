@@ -16,10 +16,7 @@ struct TeacherOptions {
   double max_sole_error = 1e-3;  // m
   // The teacher is periodic: remember the targets of each gait phase (to the
   // microsecond) and solve the IK only the first time a phase comes up.
-  // Exact to Powell's own accuracy: over the 300 s walk, solving every step
-  // gives targets within 1.2e-5 rad of the table's, where both are up to
-  // 6.4e-4 rad from the closed form's. It makes the default teacher walk 1.26x
-  // cheaper (bench/teacher_bench; README, "Simulation speed").
+  // Exact to Powell's own accuracy, and cheaper (docs/physics.md).
   bool tabulate = true;
 };
 
