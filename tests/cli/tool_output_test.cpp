@@ -1,7 +1,10 @@
 // The tools' outputs as a shell user meets them: devices stay devices, a full
 // device or stdout is an error, process substitution works, a closed reader
 // ends a tool quietly, and an interrupt leaves only whole files behind.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <poll.h>
+#include <pty.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -167,18 +170,39 @@ TEST_F(ToolOutput, AnInterruptedTrainingKeepsItsCheckpointsAndWritesNothingElse)
     EXPECT_EQ(run(tool_path("elman-test") + " --net " + c + " --patterns " + dir + "/small.pat").exit_code, 0) << c;
 }
 
+// Terminated after one of its walks has ended and long before the others:
+// no output exists yet, whole or in part (rows written as walks end would
+// have to go through a temporary file that the interrupt removes). The
+// progress line on a pseudo-terminal tells when the first walk has ended.
 TEST_F(ToolOutput, ATerminatedWalkLeavesNoFileBehind) {
-  const std::string err = dir + "/stderr";
-  const pid_t child = start({tool_path("ode-runner"), "--controller", "ellipse", "--duration", "3000", "--summary",
-                             dir + "/summary.tsv", "--record", dir + "/walk.tsv"},
-                            err);
+  int master = -1, slave = -1;
+  ASSERT_EQ(::openpty(&master, &slave, nullptr, nullptr, nullptr), 0);
+  ASSERT_EQ(::fcntl(master, F_SETFL, ::fcntl(master, F_GETFL) | O_NONBLOCK), 0);
+  const char* slave_path = ::ttyname(slave);
+  ASSERT_NE(slave_path, nullptr);
+  const std::string walks = "1000";  // some 30 s of walks at the least
+  const pid_t child = start({tool_path("ode-runner"), "--controller", "ellipse", "--trials", walks, "--duration", "2",
+                             "--threads", "1", "--summary", dir + "/summary.tsv", "--selection",
+                             dir + "/selection.tsv"},
+                            slave_path);
   ASSERT_GT(child, 0);
-  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  std::string terminal;
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+  while (terminal.find("1/" + walks) == std::string::npos && std::chrono::steady_clock::now() < give_up) {
+    pollfd ready{master, POLLIN, 0};
+    if (::poll(&ready, 1, 100) <= 0) continue;
+    char buffer[256];
+    const ssize_t n = ::read(master, buffer, sizeof buffer);
+    if (n > 0) terminal.append(buffer, static_cast<std::size_t>(n));
+  }
   kill(child, SIGTERM);
   int status = 0;
   ASSERT_EQ(waitpid(child, &status, 0), child);
+  ::close(master);
+  ::close(slave);
+  EXPECT_NE(terminal.find("1/" + walks), std::string::npos) << "no walk ended within 2 min: " << terminal;
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << status;
-  EXPECT_EQ(outputs(), std::vector<std::string>{"stderr"});
+  EXPECT_EQ(outputs(), std::vector<std::string>{});
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // One small sweep (samples/robustness.sh: two conditions, the teacher and one
-// net, two walks of 3 s each: four jobs) through the engines of the README's
-// "On a cluster": GNU parallel over ssh to two hosts (sshds of the test's own
+// net, two walks of 3 s each: four jobs) through the engines of
+// docs/cluster.md: GNU parallel over ssh to two hosts (sshds of the test's own
 // on 127.0.0.1) and a Slurm job array on a one-node Slurm the test starts.
 // Each merged table must be the local run's, byte for byte. Where a daemon
 // cannot start (no root, no packages) the test says so and skips.

@@ -1,5 +1,5 @@
 # libFuzzer targets: tests/fuzz/NAME_fuzz.cpp becomes NAME_fuzz. Configure with
-# CXX=clang++ -DFUZZ=ON; run them as README.md says, with corpus/NAME and
+# CXX=clang++ -DFUZZ=ON; run them as docs/development.md says, with corpus/NAME and
 # snns.dict. tests/CMakeLists.txt replays the same sources on the kept corpus
 # in ordinary builds (replay_main.cpp).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -8,6 +8,8 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <future>
+#include <memory>
 #include <thread>
 
 #include "lib/nets/batch_gradient.h"
@@ -203,12 +205,27 @@ TEST(Progress, WaiterSeesEveryValueItWaitsFor) {
 }
 
 TEST(Progress, SleepingWaiterIsWoken) {
-  Progress progress;
-  std::thread waiter([&] { progress.wait_for(1); });
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // past the spinning: the waiter sleeps
-  progress.publish(1);
-  waiter.join();
-  SUCCEED();
+  // Shared with the waiter, which outlives the test if the wake-up is lost.
+  auto progress = std::make_shared<Progress>();
+  auto started = std::make_shared<std::atomic<bool>>(false);
+  std::promise<void> returned;
+  std::future<void> woken = returned.get_future();
+  std::thread waiter([progress, started, returned = std::move(returned)]() mutable {
+    *started = true;
+    progress->wait_for(1);
+    returned.set_value();
+  });
+  while (!*started) std::this_thread::yield();
+  // Far past its millisecond of spinning: the waiter sleeps on the condition.
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(woken.wait_for(std::chrono::seconds(0)), std::future_status::timeout) << "returned before the publish";
+  progress->publish(1);
+  const bool woke = woken.wait_for(std::chrono::seconds(10)) == std::future_status::ready;
+  EXPECT_TRUE(woke) << "publish did not wake the sleeping waiter within 10 s";
+  if (woke)
+    waiter.join();
+  else
+    waiter.detach();
 }
 
 }  // namespace
