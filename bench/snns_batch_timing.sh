@@ -68,12 +68,15 @@ wall=$(time_program "$dir" "$dir/run.bat")
 if cmp -s "$work/out.txt" "$paper/expected/stdout-q.txt"; then verdict="stdout as SNNS's"; else verdict="stdout DIFFERENT"; status=1; fi
 row paper 0.208 "$wall" "$verdict"
 
-# Start-up: a program that only prints (batchman: about 1.2 ms).
+# Start-up: a program that only prints (batchman: about 1.2 ms). One run is
+# shorter than a subshell's fork, so 200 runs are timed in one loop.
 printf 'print("hello")\n' > "$work/hello.bat"
-runs_saved=$runs
-runs=$((runs * 10))
-wall=$(time_program "$work" "$work/hello.bat")
-runs=$runs_saved
-if [ "$(cat "$work/out.txt")" = hello ]; then verdict="prints hello"; else verdict="output DIFFERENT"; status=1; fi
+loops=()
+for ((r = 0; r < runs; r++)); do
+  t=$( { TIMEFORMAT='%R'; time (cd "$work" && for ((k = 0; k < 200; k++)); do "$tool" -q -f hello.bat; done > "$work/out.txt"); } 2>&1 )
+  loops+=("$(awk -v t="$t" 'BEGIN { print t / 200 }')")
+done
+wall=$(median "${loops[@]}")
+if [ "$(sort -u "$work/out.txt")" = hello ]; then verdict="prints hello"; else verdict="output DIFFERENT"; status=1; fi
 row start-up 0.0012 "$wall" "$verdict"
 exit $status
