@@ -175,6 +175,13 @@ class Scanner {
     return i - pos_;
   }
 
+  static bool keyword_start(char c) {
+    if (c == 'g') return true;  // "generated at"
+    for (const Keyword& k : kKeywords)
+      if (!k.words.empty() && k.words[0] == c) return true;
+    return false;
+  }
+
   size_t keyword(const Keyword& k) const {
     if (text_.compare(pos_, k.words.size(), k.words) != 0) return 0;
     size_t i = pos_ + k.words.size();
@@ -208,9 +215,13 @@ class Scanner {
     if (c == ']') consider(Tok::RBracket, 1);
     consider(Tok::Version, version());
     consider(Tok::Number, number());
-    consider(Tok::VersionHeader, keyword(kKeywords[0]));
-    consider(Tok::GeneratedAt, generated_at());
-    for (size_t i = 1; i < std::size(kKeywords); ++i) consider(kKeywords[i].kind, keyword(kKeywords[i]));
+    // A keyword can only match where its first letter stands: most tokens
+    // are numbers, which start with none.
+    if (keyword_start(c)) {
+      consider(Tok::VersionHeader, keyword(kKeywords[0]));
+      consider(Tok::GeneratedAt, generated_at());
+      for (size_t i = 1; i < std::size(kKeywords); ++i) consider(kKeywords[i].kind, keyword(kKeywords[i]));
+    }
     consider(Tok::Name, run(pos_, is_name_char));
     consider(Tok::Error, run(pos_, is_error_char));
     ends_with_break_ = kind == Tok::LineBreak;
