@@ -3,6 +3,9 @@
 #include <string>
 #include <vector>
 
+#include <stdexcept>
+
+#include "formats/error.h"
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
 #include "lib/stats/survival_table.h"
@@ -12,9 +15,9 @@ namespace {
 namespace po = cli::po;
 
 const char* kDetails =
-    "Input: one merged walk TSV (FILE, \"-\" or none: standard input), such as\n"
-    "samples/sweep-merge.sh writes: a header row, then one row per walk in any\n"
-    "order. It needs the columns condition (the disturbance, e.g. \"push 7 N s\"),\n"
+    "Input: merged walk TSVs (FILE..., \"-\" or none: standard input; several are\n"
+    "pooled), such as samples/sweep-merge.sh writes: a header row, then one row\n"
+    "per walk in any order. It needs the columns condition (the disturbance, e.g. \"push 7 N s\"),\n"
     "column (the method), fell (0/1), walks (0/1) and distance_m; others are\n"
     "ignored. A walk survived when fell is 0 and walked when walks is 1.\n"
     "\n"
@@ -33,6 +36,13 @@ const char* kDetails =
     "hypergeometric distribution given the 2x2 table's margins). Each\n"
     "--also-against NAME adds such a table against NAME. A method without walks\n"
     "in a disturbance gets \"\u2014\".\n"
+    "\n"
+    "--counts-md: Table 1's counts alone, \"S/N (W/N), D m\", under a caption\n"
+    "naming --duration and --trials and over an optional --note.\n"
+    "\n"
+    "--agreement A,B: --tsv gets, per disturbance, condition, A (\"S/N\"), A_m\n"
+    "(mean distance, %.2f), B, B_m and fisher_p, the two-sided Fisher exact test\n"
+    "(as R's fisher.test; %.3f); NA where one of them has no walks.\n"
     "\n"
     "--goal \"D1,D2\" adds a section Goal judging each method but the baseline and\n"
     "the --also-against methods. A method meets the goal when every part holds:\n"
@@ -54,26 +64,63 @@ std::vector<std::string> strings(const po::variables_map& vm, const char* name) 
   return vm.count(name) ? vm[name].as<std::vector<std::string>>() : std::vector<std::string>{};
 }
 
+std::string text(const po::variables_map& vm, const char* name) {
+  return vm.count(name) ? vm[name].as<std::string>() : "";
+}
+
+// The library's words for a bad value, with the option that gave it.
+template <class F>
+auto option_value(const char* option, F&& f) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(std::string("--") + option + ": " + e.what());
+  }
+}
+
 void run(const po::variables_map& vm) {
-  const std::string tsv = vm.count("tsv") ? vm["tsv"].as<std::string>() : "";
-  const std::string md = vm.count("md") ? vm["md"].as<std::string>() : "";
-  if (tsv.empty() && md.empty()) throw cli::UsageError("nothing to write: give --tsv FILE, --md FILE or both");
-  if (tsv == md) throw cli::UsageError("--tsv and --md name the same file");
+  const std::string tsv = text(vm, "tsv"), md = text(vm, "md"), counts = text(vm, "counts-md");
+  if (tsv.empty() && md.empty() && counts.empty())
+    throw cli::UsageError("nothing to write: give --tsv FILE, --md FILE or --counts-md FILE");
+  if ((!tsv.empty() && (tsv == md || tsv == counts)) || (!md.empty() && md == counts))
+    throw cli::UsageError("two outputs name the same file");
   if (vm.count("goal") && md.empty()) throw cli::UsageError("--goal is a section of the Markdown: give --md FILE");
+  if (!counts.empty() && !(vm.count("duration") && vm.count("trials")))
+    throw cli::UsageError("--counts-md needs --duration and --trials for its caption");
   stats::TableOptions options;
-  if (vm.count("methods")) options.methods = stats::parse_list(vm["methods"].as<std::string>(), "--methods");
-  for (const std::string& text : strings(vm, "label")) options.labels.insert(stats::parse_label(text));
+  if (vm.count("methods")) options.methods = option_value("methods", [&] { return stats::parse_list(text(vm, "methods")); });
+  for (const std::string& label : strings(vm, "label"))
+    options.labels.insert(option_value("label", [&] { return stats::parse_label(label); }));
   options.baseline = vm["baseline"].as<std::string>();
   options.also_against = strings(vm, "also-against");
-  if (vm.count("goal")) options.goal = stats::parse_list(vm["goal"].as<std::string>(), "--goal");
+  if (vm.count("goal")) options.goal = option_value("goal", [&] { return stats::parse_list(text(vm, "goal")); });
+  std::vector<std::string> agreement;
+  if (vm.count("agreement")) agreement = option_value("agreement", [&] { return stats::parse_list(text(vm, "agreement")); });
+  if (vm.count("agreement") && (agreement.size() != 2 || tsv.empty()))
+    throw cli::UsageError("--agreement names two methods, A,B, and writes --tsv FILE");
 
-  const cli::InputText input = cli::read_input(vm["file"].as<std::string>());
-  const stats::Walks walks = stats::read_walks(input.text, input.name);
-  // Both texts first, so that an error leaves no file written.
-  const std::string tsv_text = tsv.empty() ? "" : stats::survival_tsv(walks, options);
+  stats::Walks walks;
+  std::vector<std::string> files = strings(vm, "file");
+  if (files.empty()) files = {"-"};
+  for (const std::string& file : files) {
+    const cli::InputText input = cli::read_input(file);
+    try {
+      stats::add_walks(stats::Table(input.text, input.name), walks);
+    } catch (const stats::TableError& e) {
+      throw snns::FileError(e.file(), e.line(), e.message(), e.near());
+    }
+  }
+  // Every text first, so that an error leaves no file written.
+  const std::string tsv_text = tsv.empty()         ? ""
+                               : agreement.empty() ? stats::survival_tsv(walks, options)
+                                                   : stats::agreement_tsv(walks, agreement[0], agreement[1]);
   const std::string md_text = md.empty() ? "" : stats::survival_markdown(walks, options);
+  const stats::CountsCaption caption{vm.count("duration") ? vm["duration"].as<double>() : 0,
+                                     vm.count("trials") ? vm["trials"].as<int>() : 0, text(vm, "note")};
+  const std::string counts_text = counts.empty() ? "" : stats::counts_markdown(walks, options, caption);
   if (!tsv.empty()) cli::write_output(tsv, tsv_text);
   if (!md.empty()) cli::write_output(md, md_text);
+  if (!counts.empty()) cli::write_output(counts, counts_text);
 }
 
 }  // namespace
@@ -94,10 +141,18 @@ int main(int argc, char** argv) {
        "one more Fisher table, every other method against NAME (repeatable)")
       ("goal", po::value<std::string>()->value_name("LIST"),
        "add the Goal section, its Fisher part in these disturbances (\"D1,D2\")")
-      ("file", po::value<std::string>()->default_value("-")->value_name("FILE"), "the merged walk TSV");
+      ("counts-md", po::value<std::string>()->value_name("FILE"),
+       "write the counts alone as one Markdown table (robustness.sh's; '-': stdout)")
+      ("duration", po::value<double>()->value_name("S"), "--counts-md's caption: the walks' gait seconds")
+      ("trials", po::value<int>()->value_name("N"), "--counts-md's caption: the fewest trials per column")
+      ("note", po::value<std::string>()->value_name("TEXT"), "--counts-md: a line after the table")
+      ("agreement", po::value<std::string>()->value_name("A,B"),
+       "--tsv compares methods A and B instead: survival and mean distance of both and the two-sided Fisher "
+       "exact test per disturbance")
+      ("file", po::value<std::vector<std::string>>()->value_name("FILE"), "merged walk TSVs (pooled; default -)");
   po::positional_options_description positional;
-  positional.add("file", 1);
-  const cli::ToolInfo info{"survival-table", "survival-table [options] --tsv FILE|--md FILE [FILE|-]",
+  positional.add("file", -1);
+  const cli::ToolInfo info{"survival-table", "survival-table [options] --tsv FILE|--md FILE|--counts-md FILE [FILE|-]...",
                            "Counts the walks of a merged sweep that survived (no fall) and walked, per method "
                            "and disturbance, and compares the methods' survival with a baseline: Wilson score "
                            "intervals and one-sided Fisher exact tests.",

@@ -7,8 +7,8 @@
 #include <set>
 #include <stdexcept>
 
-#include "formats/error.h"
 #include "lib/stats/survival.h"
+#include "lib/stats/table.h"
 
 namespace stats {
 namespace {
@@ -17,17 +17,6 @@ const char* const kDash = "\u2014";  // a cell without walks
 const char* const kRequired[] = {"condition", "column", "fell", "walks", "distance_m"};
 constexpr double kLevel = 0.05;  // significance of the Fisher tests
 constexpr double kPace = 0.9;    // undisturbed distance the goal asks for, as a share of the baseline's
-
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  size_t begin = 0;
-  for (;;) {
-    const size_t end = text.find(separator, begin);
-    parts.push_back(text.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
-    if (end == std::string::npos) return parts;
-    begin = end + 1;
-  }
-}
 
 std::string format(const char* pattern, double value) {
   char text[64];
@@ -65,7 +54,7 @@ bool contains(const std::vector<std::string>& list, const std::string& item) {
 std::vector<std::string> shown_methods(const Walks& walks, const TableOptions& options) {
   if (options.methods.empty()) return walks.methods;
   for (const std::string& m : options.methods)
-    if (!contains(walks.methods, m)) throw std::invalid_argument("--methods: no walks of method \"" + m + "\"");
+    if (!contains(walks.methods, m)) throw std::invalid_argument("no walks of method \"" + m + "\"");
   return options.methods;
 }
 
@@ -73,21 +62,23 @@ class Report {
  public:
   Report(const Walks& walks, const TableOptions& options)
       : walks_(walks), options_(options), methods_(shown_methods(walks, options)) {
-    auto require_shown = [&](const std::string& method, const std::string& option) {
+    auto require_shown = [&](const std::string& method, const std::string& role) {
       if (!contains(methods_, method))
-        throw std::invalid_argument(option + ": \"" + method + "\" is not one of the methods shown");
+        throw std::invalid_argument(role + " \"" + method + "\" is not one of the methods shown");
     };
-    require_shown(options.baseline, "--baseline");
+    require_shown(options.baseline, "the baseline");
     for (size_t i = 0; i < options.also_against.size(); ++i) {
       const std::string& m = options.also_against[i];
-      require_shown(m, "--also-against");
+      require_shown(m, "the method to test against");
       if (m == options.baseline || contains({options.also_against.begin(), options.also_against.begin() + i}, m))
-        throw std::invalid_argument("--also-against: \"" + m + "\" has its table already");
+        throw std::invalid_argument("the method to test against \"" + m + "\" has its table already");
     }
     for (const auto& [method, label] : options.labels)
-      if (!contains(walks.methods, method)) throw std::invalid_argument("--label: no walks of method \"" + method + "\"");
+      if (!contains(walks.methods, method))
+        throw std::invalid_argument("a label for method \"" + method + "\", which has no walks");
     for (const std::string& d : options.goal)
-      if (!contains(walks.disturbances, d)) throw std::invalid_argument("--goal: no walks in disturbance \"" + d + "\"");
+      if (!contains(walks.disturbances, d))
+        throw std::invalid_argument("the goal's disturbance \"" + d + "\" has no walks");
   }
 
   std::string text() const {
@@ -273,38 +264,27 @@ const Counts* Walks::find(const std::string& method, const std::string& disturba
   return it == cells.end() ? nullptr : &it->second;
 }
 
-Walks read_walks(const std::string& text, const std::string& file) {
-  std::vector<std::string> lines = split(text, '\n');
-  if (!lines.empty() && lines.back().empty()) lines.pop_back();
-  if (lines.empty()) throw snns::FileError(file, 1, "empty file: no header");
-  const std::vector<std::string> header = split(lines[0], '\t');
-  size_t index[5];
-  for (int k = 0; k < 5; ++k) {
-    const auto first = std::find(header.begin(), header.end(), kRequired[k]);
-    if (first == header.end())
-      throw snns::FileError(file, 1, std::string("no column \"") + kRequired[k] + "\" in the header", lines[0]);
-    if (std::find(first + 1, header.end(), kRequired[k]) != header.end())
-      throw snns::FileError(file, 1, std::string("column \"") + kRequired[k] + "\" appears twice", lines[0]);
-    index[k] = first - header.begin();
-  }
-  if (lines.size() < 2) throw snns::FileError(file, 1, "a header and no walks");
+Walks read_walks(const Table& table) {
   Walks walks;
-  for (size_t i = 1; i < lines.size(); ++i) {
-    const int line = static_cast<int>(i) + 1;
-    const std::vector<std::string> fields = split(lines[i], '\t');
-    if (fields.size() != header.size())
-      throw snns::FileError(file, line,
-                            std::to_string(fields.size()) + " fields where the header has " +
-                                std::to_string(header.size()),
-                            lines[i]);
+  add_walks(table, walks);
+  return walks;
+}
+
+void add_walks(const Table& table, Walks& walks) {
+  size_t index[5];
+  for (int k = 0; k < 5; ++k) index[k] = table.column(kRequired[k]);
+  if (table.rows() == 0) throw TableError(table.file(), 1, "a header and no walks");
+  for (size_t r = 0; r < table.rows(); ++r) {
+    const int line = table.line(r);
+    const std::vector<std::string>& fields = table.row(r);
     const std::string& condition = fields[index[0]];
     const std::string& method = fields[index[1]];
-    if (condition.empty()) throw snns::FileError(file, line, "empty condition", lines[i]);
-    if (method.empty()) throw snns::FileError(file, line, "empty column (the method)", lines[i]);
+    if (condition.empty()) throw TableError(table.file(), line, "empty condition");
+    if (method.empty()) throw TableError(table.file(), line, "empty column (the method)");
     auto flag = [&](int k) {
       const std::string& value = fields[index[k]];
       if (value != "0" && value != "1")
-        throw snns::FileError(file, line, std::string(kRequired[k]) + " must be 0 or 1", value);
+        throw TableError(table.file(), line, std::string(kRequired[k]) + " must be 0 or 1", value);
       return value == "1";
     };
     const bool fell = flag(2), walked = flag(3);
@@ -312,7 +292,7 @@ Walks read_walks(const std::string& text, const std::string& file) {
     char* end = nullptr;
     const double distance = std::strtod(distance_text.c_str(), &end);
     if (distance_text.empty() || end != distance_text.c_str() + distance_text.size() || !std::isfinite(distance))
-      throw snns::FileError(file, line, "distance_m is not a number", distance_text);
+      throw TableError(table.file(), line, "distance_m is not a number", distance_text);
     if (!contains(walks.methods, method)) walks.methods.push_back(method);
     if (!contains(walks.disturbances, condition)) walks.disturbances.push_back(condition);
     Counts& c = walks.cells[{method, condition}];
@@ -321,16 +301,14 @@ Walks read_walks(const std::string& text, const std::string& file) {
     c.walked += walked;
     c.distance_sum += distance;
   }
-  return walks;
 }
 
-std::vector<std::string> parse_list(const std::string& text, const std::string& option) {
+std::vector<std::string> parse_list(const std::string& text) {
   std::vector<std::string> items = split(text, ',');
   std::set<std::string> seen;
   for (const std::string& item : items) {
-    if (item.empty()) throw std::invalid_argument(option + ": an empty name (near \"" + text + "\")");
-    if (!seen.insert(item).second)
-      throw std::invalid_argument(option + ": \"" + item + "\" twice (near \"" + text + "\")");
+    if (item.empty()) throw std::invalid_argument("an empty name in the list \"" + text + "\"");
+    if (!seen.insert(item).second) throw std::invalid_argument("\"" + item + "\" twice in the list \"" + text + "\"");
   }
   return items;
 }
@@ -338,7 +316,7 @@ std::vector<std::string> parse_list(const std::string& text, const std::string& 
 std::pair<std::string, std::string> parse_label(const std::string& text) {
   const size_t equals = text.find('=');
   if (equals == std::string::npos || equals == 0 || equals + 1 == text.size())
-    throw std::invalid_argument("--label wants NAME=Display text (near \"" + text + "\")");
+    throw std::invalid_argument("a label is NAME=Display text, not \"" + text + "\"");
   return {text.substr(0, equals), text.substr(equals + 1)};
 }
 
@@ -354,6 +332,57 @@ std::string survival_tsv(const Walks& walks, const TableOptions& options) {
 
 std::string survival_markdown(const Walks& walks, const TableOptions& options) {
   return Report(walks, options).text();
+}
+
+std::string counts_markdown(const Walks& walks, const TableOptions& options, const CountsCaption& caption) {
+  if (!(caption.walk_seconds > 0)) throw std::invalid_argument("the walks' duration must be positive");
+  if (caption.trials < 1) throw std::invalid_argument("the trials per column must be at least 1");
+  const std::vector<std::string> methods = shown_methods(walks, options);
+  for (const auto& [method, label] : options.labels)
+    if (!contains(walks.methods, method))
+      throw std::invalid_argument("a label for method \"" + method + "\", which has no walks");
+  std::string out =
+      "Survival (no fall) and, in brackets, walking (no fall and at least 90% of the undisturbed teacher's\n"
+      "distance), then the mean distance; " +
+      format("%g", caption.walk_seconds) + " s walks, at least " + std::to_string(caption.trials) +
+      " trials per column.\n\n";
+  std::vector<std::string> names;
+  for (const std::string& m : methods) {
+    const auto it = options.labels.find(m);
+    names.push_back(it == options.labels.end() ? m : it->second);
+  }
+  out += table_head("disturbance", names);
+  for (const std::string& d : walks.disturbances) {
+    out += "| " + cell_text(d) + " |";
+    for (const std::string& m : methods) {
+      const Counts* c = walks.find(m, d);
+      if (!c) {
+        out += std::string(" ") + kDash + " |";
+        continue;
+      }
+      out += " " + fraction(*c) + " (" + std::to_string(c->walked) + "/" + std::to_string(c->trials) + "), " +
+             format("%.1f", mean_distance(*c)) + " m |";
+    }
+    out += "\n";
+  }
+  if (!caption.note.empty()) out += "\n" + caption.note + "\n";
+  return out;
+}
+
+std::string agreement_tsv(const Walks& walks, const std::string& a, const std::string& b) {
+  for (const std::string& m : {a, b})
+    if (!contains(walks.methods, m)) throw std::invalid_argument("no walks of method \"" + m + "\"");
+  if (a == b) throw std::invalid_argument("method \"" + a + "\" compared with itself");
+  std::string out = "condition\t" + a + "\t" + a + "_m\t" + b + "\t" + b + "_m\tfisher_p\n";
+  for (const std::string& d : walks.disturbances) {
+    const Counts* x = walks.find(a, d);
+    const Counts* y = walks.find(b, d);
+    out += d;
+    for (const Counts* c : {x, y}) out += c ? "\t" + fraction(*c) + "\t" + format("%.2f", mean_distance(*c)) : "\tNA\tNA";
+    out += x && y ? "\t" + format("%.3f", fisher_two_sided(x->survived, x->trials, y->survived, y->trials)) : "\tNA";
+    out += "\n";
+  }
+  return out;
 }
 
 }  // namespace stats

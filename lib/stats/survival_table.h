@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "lib/stats/table.h"
+
 namespace stats {
 
 struct Counts {
@@ -27,13 +29,14 @@ struct Walks {
   const Counts* find(const std::string& method, const std::string& disturbance) const;
 };
 
-// Reads a merged walk TSV (a header row naming at least condition, column,
+// Reads a merged walk table (a header row naming at least condition, column,
 // fell, walks and distance_m; other columns are ignored; rows in any order).
-// Throws snns::FileError ("FILE:LINE: what is wrong (near "text")") for a
-// missing or repeated column, a row with another number of fields than the
-// header, an empty condition or column, fell or walks other than 0 or 1, a
-// distance that is not a finite number, or no rows.
-Walks read_walks(const std::string& text, const std::string& file);
+// Throws TableError ("FILE:LINE: what is wrong (near "text")") for a
+// missing or repeated column, an empty condition or column, fell or walks
+// other than 0 or 1, a distance that is not a finite number, or no rows.
+Walks read_walks(const Table& table);
+// The same, added to `walks` (tables of several sweeps pooled).
+void add_walks(const Table& table, Walks& walks);
 
 struct TableOptions {
   std::vector<std::string> methods;          // shown, in this order; empty: all, in order of first appearance
@@ -43,9 +46,9 @@ struct TableOptions {
   std::vector<std::string> goal;          // disturbances of the goal check; empty: no goal section
 };
 
-// "a,b,c" -> {"a", "b", "c"}; throws std::invalid_argument ("OPTION: ...")
+// "a,b,c" -> {"a", "b", "c"}; throws std::invalid_argument naming the list
 // for an empty list or an empty or repeated item.
-std::vector<std::string> parse_list(const std::string& text, const std::string& option);
+std::vector<std::string> parse_list(const std::string& text);
 // "name=Display text" -> {"name", "Display text"}; throws std::invalid_argument.
 std::pair<std::string, std::string> parse_label(const std::string& text);
 
@@ -59,5 +62,24 @@ std::string survival_tsv(const Walks& walks, const TableOptions& options);
 // std::invalid_argument when an option names a method that is not shown, a
 // label a method without walks, or the goal a disturbance without walks.
 std::string survival_markdown(const Walks& walks, const TableOptions& options);
+
+// What the counts table says about its walks.
+struct CountsCaption {
+  double walk_seconds = 0;  // each walk's gait seconds
+  int trials = 0;           // the fewest trials of a method in a disturbance
+  std::string note;         // a line after the table; empty: none
+};
+
+// The counts alone, as Markdown (samples/robustness.sh's table): a row per
+// disturbance, a column per method shown, "S/N (W/N), D m" (survived, walked,
+// mean distance) or "—" without walks. Throws std::invalid_argument for a
+// method without walks or a label of one.
+std::string counts_markdown(const Walks& walks, const TableOptions& options, const CountsCaption& caption);
+
+// Two methods' survival side by side per disturbance, as TSV: condition, A
+// ("S/N"), A_m (mean distance, %.2f), B, B_m, fisher_p (two-sided Fisher
+// exact test, %.3f); NA where one has no walks. Throws std::invalid_argument
+// for a method without walks or A = B.
+std::string agreement_tsv(const Walks& walks, const std::string& a, const std::string& b);
 
 }  // namespace stats

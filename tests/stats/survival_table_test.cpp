@@ -272,13 +272,17 @@ TEST_F(SurvivalTable, BadInputIsOneLineAndWritesNothing) {
 
 TEST_F(SurvivalTable, OptionsNamingNoMethodOrDisturbanceWriteNothing) {
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"--methods teacher,nobody", "survival-table: --methods: no walks of method \"nobody\"\n"},
-      {"--baseline nobody", "survival-table: --baseline: \"nobody\" is not one of the methods shown\n"},
-      {"--also-against nobody", "survival-table: --also-against: \"nobody\" is not one of the methods shown\n"},
-      {"--also-against teacher", "survival-table: --also-against: \"teacher\" has its table already\n"},
-      {"--also-against bad --also-against bad", "survival-table: --also-against: \"bad\" has its table already\n"},
-      {"--goal 'push 9 N s'", "survival-table: --goal: no walks in disturbance \"push 9 N s\"\n"},
-      {"--label nobody=Nobody", "survival-table: --label: no walks of method \"nobody\"\n"},
+      {"--methods teacher,nobody", "survival-table: no walks of method \"nobody\"\n"},
+      {"--baseline nobody", "survival-table: the baseline \"nobody\" is not one of the methods shown\n"},
+      {"--also-against nobody",
+       "survival-table: the method to test against \"nobody\" is not one of the methods shown\n"},
+      {"--also-against teacher", "survival-table: the method to test against \"teacher\" has its table already\n"},
+      {"--also-against bad --also-against bad",
+       "survival-table: the method to test against \"bad\" has its table already\n"},
+      {"--goal 'push 9 N s'", "survival-table: the goal's disturbance \"push 9 N s\" has no walks\n"},
+      {"--label nobody=Nobody", "survival-table: a label for method \"nobody\", which has no walks\n"},
+      {"--methods teacher,,bad",
+       "survival-table: --methods: an empty name in the list \"teacher,,bad\" (see survival-table --help)\n"},
   };
   for (const auto& [options, message] : cases) {
     const auto r = table(dir + "/walks.tsv", options);
@@ -286,6 +290,57 @@ TEST_F(SurvivalTable, OptionsNamingNoMethodOrDisturbanceWriteNothing) {
     EXPECT_EQ(r.err, message) << options;
     EXPECT_EQ(files(), std::vector<std::string>{"walks.tsv"}) << options;
   }
+}
+
+// --counts-md: the counts alone, robustness.sh's table, each cell
+// "S/N (W/N), D m" from the cells written above.
+TEST_F(SurvivalTable, CountsMarkdownIsOneTableOfTheCounts) {
+  const auto r = run(tool_path("survival-table") + " " + dir + "/walks.tsv --counts-md - --duration 40 --trials 10 " +
+                     "--methods teacher,good --label 'teacher=half-ellipse teacher' --note 'A note.'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("Survival (no fall) and, in brackets, walking", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("; 40 s walks, at least 10 trials per column.\n\n"), std::string::npos) << r.out;
+  EXPECT_TRUE(has_line(r.out, "| disturbance | half-ellipse teacher | good |")) << r.out;
+  EXPECT_TRUE(has_line(r.out, "| push 7 N s | 4/10 (4/10), 3.2 m | 10/10 (10/10), 3.9 m |")) << r.out;
+  EXPECT_TRUE(has_line(r.out, "| rough floor 5 mm | 6/10 (5/10), 3.5 m | 10/10 (9/10), 4.0 m |")) << r.out;
+  EXPECT_NE(r.out.find("|\n\nA note.\n"), std::string::npos) << r.out;
+  const auto missing = run(tool_path("survival-table") + " " + dir + "/walks.tsv --counts-md - --duration 40");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.err.find("--trials"), std::string::npos) << missing.err;
+}
+
+// --agreement A,B: both methods' counts per disturbance and the two-sided
+// Fisher test, here against the sum over every table no more probable.
+TEST_F(SurvivalTable, AgreementComparesTwoMethodsWithTheTwoSidedFisherTest) {
+  const auto r = run(tool_path("survival-table") + " " + dir + "/walks.tsv --agreement teacher,bad --tsv -");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto two_sided = [](int a, int na, int b, int nb) {
+    const int k = a + b;
+    auto prob = [&](int x) { return binomial(na, x) * binomial(nb, k - x) / binomial(na + nb, k); };
+    const long double observed = prob(a);
+    long double p = 0;
+    for (int x = std::max(0, k - nb); x <= std::min(na, k); ++x)
+      if (prob(x) <= observed * (1 + 1e-7L)) p += prob(x);
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3f", static_cast<double>(std::min<long double>(p, 1)));
+    return std::string(text);
+  };
+  EXPECT_EQ(r.out, "condition\tteacher\tteacher_m\tbad\tbad_m\tfisher_p\n"
+                   "push 7 N s\t4/10\t3.20\t5/10\t3.00\t" + two_sided(4, 10, 5, 10) + "\n"
+                   "none\t10/10\t4.10\t10/10\t3.00\t1.000\n"
+                   "rough floor 5 mm\t6/10\t3.50\t5/10\t2.50\t" + two_sided(6, 10, 5, 10) + "\n");
+}
+
+// Several walk tables are pooled, as one.
+TEST_F(SurvivalTable, SeveralInputsArePooled) {
+  const std::string text = walk_tsv();
+  const std::size_t half = text.find('\n', text.size() / 2) + 1;
+  write_file(dir + "/a.tsv", text.substr(0, half));
+  write_file(dir + "/b.tsv", text.substr(0, text.find('\n') + 1) + text.substr(half));
+  const auto whole = run(tool_path("survival-table") + " " + dir + "/walks.tsv --tsv -");
+  const auto pooled = run(tool_path("survival-table") + " " + dir + "/a.tsv " + dir + "/b.tsv --tsv -");
+  ASSERT_EQ(pooled.exit_code, 0) << pooled.err;
+  EXPECT_EQ(pooled.out, whole.out);
 }
 
 }  // namespace

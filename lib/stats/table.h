@@ -1,0 +1,55 @@
+#pragma once
+// A TSV table with a header row, its cells found by column name: the one
+// reader of the walk tables (trial rows, survival counts) for every tool, so
+// that no script looks a column up by name.
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace stats {
+
+// Bad table text: what() is one line, "file:line: what is wrong (near "text")".
+class TableError : public std::runtime_error {
+ public:
+  TableError(std::string file, int line, std::string message, std::string near = {});
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& message() const { return message_; }
+  const std::string& near() const { return near_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string message_;
+  std::string near_;
+};
+
+class Table {
+ public:
+  // Throws TableError for an empty text or a row with another number of
+  // fields than the header. A last line break is optional.
+  Table(const std::string& text, const std::string& file);
+
+  const std::string& file() const { return file_; }
+  const std::vector<std::string>& header() const { return header_; }
+  std::size_t rows() const { return rows_.size(); }
+  const std::vector<std::string>& row(std::size_t r) const { return rows_[r]; }
+  int line(std::size_t r) const { return static_cast<int>(r) + 2; }  // its line in the file
+  // The index of column `name`; throws TableError (line 1) when the header
+  // has none or two of it.
+  std::size_t column(const std::string& name) const;
+  bool has_column(const std::string& name) const;
+  const std::string& cell(std::size_t r, std::size_t column) const { return rows_[r][column]; }
+
+ private:
+  std::string file_;
+  std::string header_text_;
+  std::vector<std::string> header_;
+  std::vector<std::vector<std::string>> rows_;
+};
+
+// "a\tb\tc" -> {"a", "b", "c"} (also for any other separator).
+std::vector<std::string> split(const std::string& text, char separator);
+
+}  // namespace stats
