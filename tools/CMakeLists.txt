@@ -30,6 +30,8 @@ function(add_tool tool src)
     target_link_libraries(${tool} PRIVATE stats)
   endif()
   if(tool MATCHES "^ode-")
+    # The walk options both ode-* tools share (tools/walk/walk_options.h).
+    target_sources(${tool} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/walk/walk_options.cpp)
     target_link_libraries(${tool} PRIVATE control robot)
   endif()
   install(TARGETS ${tool} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

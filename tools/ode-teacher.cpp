@@ -2,7 +2,6 @@
 // ellipse + IK) and writes SNNS training patterns from the walk.
 #include <cstdio>
 #include <iostream>
-#include <optional>
 #include <string>
 
 #include "formats/pattern_file.h"
@@ -10,13 +9,9 @@
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
 #include "lib/control/gait_io.h"
-#include "lib/control/rollout.h"
-#include "lib/control/teacher_patterns.h"
-#include "lib/control/trajectory.h"
-#include "lib/control/walk_setup.h"
-#include "lib/robot/run_walk.h"
-#include "lib/robot/reflex_teacher.h"
-#include "lib/robot/teacher.h"
+#include "lib/control/trials.h"
+#include "lib/control/walk_request.h"
+#include "tools/walk/walk_options.h"
 
 namespace {
 
@@ -43,60 +38,53 @@ void run(const cli::po::variables_map& vm) {
   const long n = vm["patterns"].as<long>();
   const long split = vm["split"].as<long>();
   const bool has_test = vm.count("test") > 0;
-  const std::string output = vm["output"].as<std::string>();
   if (n < 1) throw cli::UsageError("--patterns must be at least 1");
+  if (n > control::kMaxPatterns)
+    throw cli::UsageError("--patterns " + std::to_string(n) + " is more than one walk keeps (" +
+                          std::to_string(control::kMaxPatterns) + ")");
   if (has_test && (split < 1 || split >= n))
     throw cli::UsageError("--split must leave patterns for both -o and --test (1 <= K < N)");
   int to_stdout = 0;
   for (const char* o : {"output", "test", "summary", "settings", "log-trajectory"})
     if (vm.count(o) && vm[o].as<std::string>() == "-") ++to_stdout;
   if (to_stdout > 1) throw cli::UsageError("only one of -o, --test, --summary, --settings, --log-trajectory can be stdout");
-  const double noise = vm["input-noise"].as<double>();
-  if (!(noise >= 0)) throw cli::UsageError("--input-noise must not be negative");
+  if (!(vm["input-noise"].as<double>() >= 0)) throw cli::UsageError("--input-noise must not be negative");
 
-  const control::WalkSetup setup = control::walk_setup(vm);
-  RobotModel model = setup.model;
-  RunOptions run_options = setup.run;
-  run_options.control_steps = n;
-  setup.disturbances.apply(setup.seed, model, run_options);
-  const std::string teacher_name = vm["teacher"].as<std::string>();
-  if (teacher_name != "ellipse" && teacher_name != "reflex")
-    throw cli::UsageError("--teacher must be ellipse or reflex (near \"" + teacher_name + "\")");
-  Teacher teacher(model, setup.teacher);
-  run_options.start_pose = teacher.start_pose();
-  std::optional<ReflexTeacher> reflex;
-  if (teacher_name == "reflex") reflex.emplace(model, setup.teacher, setup.reflex);
-  GaitController& expert = reflex ? static_cast<GaitController&>(*reflex) : teacher;
-  control::RolloutOptions rollout_options;
-  rollout_options.command_noise_deg = setup.disturbances.command_noise_deg;
-  rollout_options.seed = setup.seed;
-  control::ExpertRollout rollout(expert, nullptr, rollout_options);
+  // One teacher trial that labels itself: the walk the runner's trials wire.
+  control::WalkSetup setup = walk_options::setup(vm);
+  setup.run.control_steps = n;
+  const control::TrialSpec spec{control::controller_kind(vm["teacher"].as<std::string>()), -1, 0, setup.seed};
+  if (spec.kind == control::ControllerKind::Net) throw cli::UsageError("--teacher must be ellipse or reflex");
+  control::TrialOptions options;
+  options.threads = 1;
+  options.record = vm.count("log-trajectory") > 0;
+  options.label_patterns = true;
+  options.labeller = spec.kind;
+  options.label_layout = control::InputLayout::through(vm.count("imu") ? "imu" : "bumpers");
+  options.input_noise_deg = vm["input-noise"].as<double>();
+  options.divergence_ends_walk = false;
+  options.measure_reference = false;
+  const control::TrialResult walk = control::run_trials(setup, {}, {spec}, options).front();
 
-  control::TeacherPatterns patterns(control::GaitIo(model, setup.margin, vm.count("imu") > 0), noise, setup.seed,
-                                    &rollout, run_options.fall_angle);
-  control::TrajectoryRecorder trajectory;
-  std::vector<WalkObserver*> observers{&patterns};
-  if (vm.count("log-trajectory")) observers.push_back(&trajectory);
-  ObserverList observer(observers);
-  const WalkSummary summary = run_walk(model, run_options, rollout, &observer);
-
-  std::cerr << summary_text(summary);
-  const IkStatistics& ik = reflex ? reflex->statistics() : teacher.statistics();
-  std::fprintf(stderr, "IK: %ld leg solves, %.1f evaluations per solve, max sole error %.3f mm\n", ik.solves,
-               ik.solves ? double(ik.evaluations) / ik.solves : 0.0, ik.max_sole_error * 1000);
-
-  if (patterns.fall_time() >= 0) {
-    std::fprintf(stderr, "the teacher fell at t = %.2f s: %zu patterns, not %ld\n", patterns.fall_time(),
-                 patterns.size(), n);
-    if (has_test && static_cast<std::size_t>(split) >= patterns.size())
+  std::cerr << summary_text(walk.summary);
+  std::fprintf(stderr, "IK: %ld leg solves, %.1f evaluations per solve, max sole error %.3f mm\n", walk.ik.solves,
+               walk.ik.solves ? double(walk.ik.evaluations) / walk.ik.solves : 0.0, walk.ik.max_sole_error * 1000);
+  snns::PatternSet patterns = control::label_pattern_set({walk}, options.label_layout.inputs());
+  const std::size_t count = patterns.patterns.size();
+  if (count < static_cast<std::size_t>(n)) {
+    std::fprintf(stderr, "the teacher fell at t = %.2f s: %zu patterns, not %ld\n", walk.label_fall_time, count, n);
+    if (has_test && static_cast<std::size_t>(split) >= count)
       throw std::runtime_error("the teacher fell before --split patterns; nothing written");
   }
-  const std::size_t learn = has_test ? static_cast<std::size_t>(split) : patterns.size();
-  if (has_test) cli::write_output(vm["test"].as<std::string>(), pattern_text(patterns.pattern_set(learn, patterns.size())));
-  cli::write_output(output, pattern_text(patterns.pattern_set(0, learn)));
-  if (vm.count("log-trajectory")) cli::write_output(vm["log-trajectory"].as<std::string>(), trajectory.text());
-  if (vm.count("summary")) cli::write_output(vm["summary"].as<std::string>(), summary_tsv(summary));
-  if (vm.count("settings")) cli::write_output(vm["settings"].as<std::string>(), control::walk_settings_tsv(vm));
+  const std::size_t learn = has_test ? static_cast<std::size_t>(split) : count;
+  snns::PatternSet test = patterns;
+  test.patterns.assign(patterns.patterns.begin() + learn, patterns.patterns.end());
+  patterns.patterns.resize(learn);
+  if (has_test) cli::write_output(vm["test"].as<std::string>(), pattern_text(test));
+  cli::write_output(vm["output"].as<std::string>(), pattern_text(patterns));
+  if (options.record) cli::write_output(vm["log-trajectory"].as<std::string>(), walk.trajectory);
+  if (vm.count("summary")) cli::write_output(vm["summary"].as<std::string>(), summary_tsv(walk.summary));
+  if (vm.count("settings")) cli::write_output(vm["settings"].as<std::string>(), walk_options::settings_tsv(vm));
 }
 
 }  // namespace
@@ -120,7 +108,7 @@ int main(int argc, char** argv) {
      "--reflex-*; see ode-runner --help)")
     ("imu", "patterns with 20 inputs: the body's roll, pitch and their rates after the bumpers");
   // clang-format on
-  control::add_walk_options(options);
+  walk_options::add(options);
   const std::string details = kDetails + control::GaitIo(robot::RobotModel()).description();
   const cli::ToolInfo info{"ode-teacher", "ode-teacher [options]",
                            "Walks the simulated quadruped (ODE) with the paper's teacher: half-ellipse paw\n"

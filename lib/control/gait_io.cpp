@@ -21,9 +21,90 @@ std::string leg_limits(const std::array<robot::Range, robot::kJoints>& limits, i
          degrees(limits[robot::joint_index(leg, robot::Ankle)]);
 }
 
+void encode_angles(const GaitIo& io, const SensorReading& r, double* u) {
+  for (int i = 0; i < robot::kJoints; ++i) u[i] = io.scale(i, r.angles[i]);
+}
+
+void encode_bumpers(const GaitIo&, const SensorReading& r, double* u) {
+  for (int leg = 0; leg < robot::kLegs; ++leg) u[leg] = r.bumpers[leg] ? 1.0 : -1.0;
+}
+
+void encode_imu(const GaitIo&, const SensorReading& r, double* u) {
+  u[0] = r.imu.roll / kImuAngleUnit;
+  u[1] = r.imu.pitch / kImuAngleUnit;
+  u[2] = r.imu.roll_rate / kImuRateUnit;
+  u[3] = r.imu.pitch_rate / kImuRateUnit;
+}
+
+// clang-format off
+const std::vector<SensorGroup> kGroups = {
+  {"angles", robot::kJoints,
+   "the 12 measured joint angles, in the order FL, FR, RL, RR x (hip, knee,\n"
+   "    ankle), scaled as the outputs (below)", encode_angles},
+  {"bumpers", robot::kLegs,
+   "the 4 bumpers FL, FR, RL, RR (-1 swing, +1 contact of the paw in the\n"
+   "    last physics step)", encode_bumpers},
+  {"imu", 4,
+   "the body's IMU: roll, pitch (1 unit = 0.25 rad) and their rates (1 unit\n"
+   "    = 1 rad/s), roll positive left side up, pitch nose up", encode_imu},
+};
+// clang-format on
+
+std::string names(const std::vector<const SensorGroup*>& groups) {
+  std::string text;
+  for (const SensorGroup* g : groups) text += (text.empty() ? "" : ", ") + std::string(g->name);
+  return text;
+}
+
 }  // namespace
 
-GaitIo::GaitIo(const robot::RobotModel& model, double margin, bool imu) : margin_(margin), imu_(imu) {
+const std::vector<SensorGroup>& sensor_groups() { return kGroups; }
+
+InputLayout InputLayout::through(const std::string& last) {
+  InputLayout layout;
+  for (const SensorGroup& g : kGroups) {
+    layout.groups_.push_back(&g);
+    if (g.name == last) return layout;
+  }
+  throw std::invalid_argument("no sensor group \"" + last + "\"");
+}
+
+InputLayout InputLayout::for_inputs(int inputs, const std::string& name) {
+  InputLayout layout;
+  for (const SensorGroup& g : kGroups) {
+    layout.groups_.push_back(&g);
+    // The angles and bumpers are every layout's: the gait needs them.
+    if (layout.inputs() == inputs && layout.has("bumpers")) return layout;
+  }
+  throw std::invalid_argument(name + ": a gait net needs " + choices() + " inputs, this one has " +
+                              std::to_string(inputs));
+}
+
+std::string InputLayout::choices() {
+  std::string text;
+  InputLayout layout;
+  for (const SensorGroup& g : kGroups) {
+    layout.groups_.push_back(&g);
+    if (!layout.has("bumpers")) continue;
+    text += (text.empty() ? "" : " or ") + std::to_string(layout.inputs()) + " (" + names(layout.groups_) + ")";
+  }
+  return text;
+}
+
+int InputLayout::inputs() const {
+  int n = 0;
+  for (const SensorGroup* g : groups_) n += g->units;
+  return n;
+}
+
+bool InputLayout::has(const std::string& group) const {
+  for (const SensorGroup* g : groups_)
+    if (g->name == group) return true;
+  return false;
+}
+
+GaitIo::GaitIo(const robot::RobotModel& model, double margin, const InputLayout& layout)
+    : margin_(margin), layout_(layout) {
   if (!(margin >= 0) || !std::isfinite(margin)) throw std::invalid_argument("scaling margin must not be negative");
   for (int leg = 0; leg < robot::kLegs; ++leg)
     for (int j = 0; j < robot::kJointsPerLeg; ++j) {
@@ -32,14 +113,6 @@ GaitIo::GaitIo(const robot::RobotModel& model, double margin, bool imu) : margin
       limits_[robot::joint_index(leg, j)] = r;
       spans_[robot::joint_index(leg, j)] = {r.lo - extra, r.hi + extra};
     }
-}
-
-GaitIo GaitIo::for_inputs(const robot::RobotModel& model, double margin, int inputs, const std::string& name) {
-  if (inputs != kGaitInputs && inputs != kGaitImuInputs)
-    throw std::invalid_argument(name + ": a gait net needs " + std::to_string(kGaitInputs) + " inputs (or " +
-                                std::to_string(kGaitImuInputs) + " with the IMU), this one has " +
-                                std::to_string(inputs));
-  return GaitIo(model, margin, inputs == kGaitImuInputs);
 }
 
 double GaitIo::scale(int joint, double angle) const {
@@ -55,13 +128,11 @@ double GaitIo::unscale(int joint, double unit) const {
 GaitInputs GaitIo::encode(const robot::Angles& measured, const robot::Bumpers& bumpers,
                           const robot::Imu& imu) const {
   GaitInputs u(inputs());
-  for (int i = 0; i < robot::kJoints; ++i) u[i] = scale(i, measured[i]);
-  for (int leg = 0; leg < robot::kLegs; ++leg) u[robot::kJoints + leg] = bumpers[leg] ? 1.0 : -1.0;
-  if (imu_) {
-    u[kGaitInputs] = imu.roll / kImuAngleUnit;
-    u[kGaitInputs + 1] = imu.pitch / kImuAngleUnit;
-    u[kGaitInputs + 2] = imu.roll_rate / kImuRateUnit;
-    u[kGaitInputs + 3] = imu.pitch_rate / kImuRateUnit;
+  const SensorReading reading{measured, bumpers, imu};
+  double* next = u.data();
+  for (const SensorGroup* g : layout_.groups()) {
+    g->encode(*this, reading, next);
+    next += g->units;
   }
   return u;
 }
@@ -79,11 +150,15 @@ robot::Angles GaitIo::decode(const GaitOutputs& outputs) const {
 }
 
 std::string GaitIo::description() const {
-  return "Inputs (16 units): the 12 measured joint angles, in the order\n"
-         "FL, FR, RL, RR x (hip, knee, ankle), then the 4 bumpers FL, FR, RL, RR\n"
-         "(-1 swing, +1 contact of the paw in the last physics step). A net with 20\n"
-         "inputs also reads the body's IMU: roll, pitch (1 unit = 0.25 rad) and their\n"
-         "rates (1 unit = 1 rad/s), roll positive left side up, pitch nose up.\n"
+  std::string inputs = "Inputs: sensor groups in this order; a net reads the first ones its input\n"
+                       "count covers (" + InputLayout::choices() + "):\n";
+  int first = 1;
+  for (const SensorGroup& g : kGroups) {
+    inputs += "  " + std::string(g.name) + " (units " + std::to_string(first) + "-" +
+              std::to_string(first + g.units - 1) + "): " + g.description + ".\n";
+    first += g.units;
+  }
+  return inputs +
          "Outputs (12 units): the target angles, same joint order.\n"
          "Scaling: each angle maps linearly from [lo - m R, hi + m R] to [-1, 1],\n"
          "where [lo, hi] are the joint's limits, R = hi - lo and m = --margin; a\n"

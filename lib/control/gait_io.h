@@ -3,11 +3,11 @@
 // teacher's pattern files (TeacherPatterns) and the net walking the robot
 // (NetGaitController).
 //
-// Inputs (16 units): the 12 measured joint angles FL, FR, RL, RR × (hip,
-// knee, ankle), then the 4 bumpers FL, FR, RL, RR (-1 swing, +1 contact).
-// Optionally (20 units, "with IMU"), then the body's roll, pitch, roll rate
-// and pitch rate (robot::Imu), each divided by its unit below. A net reads the
-// layout its input count names.
+// Inputs: sensor groups in a fixed order (sensor_groups(): the 12 measured
+// joint angles, the 4 bumpers, the body's IMU, ...), each with its own
+// scaling; a net reads the first groups its input count covers (16 units:
+// angles and bumpers, the paper's; 20: with the IMU). A new sensor is one
+// more group at the end of gait_io.cpp's table.
 // Outputs (12 units): the 12 target angles in the same order. Each angle maps
 // linearly from [lo - m R, hi + m R] to [-1, 1], where [lo, hi] are the
 // joint's limits in the robot model, R = hi - lo and m the margin. Decoded
@@ -23,10 +23,7 @@
 
 namespace control {
 
-constexpr int kGaitInputs = robot::kJoints + robot::kLegs;  // 16
-constexpr int kImuInputs = 4;
-constexpr int kGaitImuInputs = kGaitInputs + kImuInputs;    // 20
-constexpr int kGaitOutputs = robot::kJoints;                // 12
+constexpr int kGaitOutputs = robot::kJoints;  // 12
 using GaitInputs = std::vector<double>;
 using GaitOutputs = std::array<double, kGaitOutputs>;
 // One input unit per this much roll or pitch (rad) and rate (rad/s): a 5 N·s
@@ -34,34 +31,71 @@ using GaitOutputs = std::array<double, kGaitOutputs>;
 constexpr double kImuAngleUnit = 0.25;
 constexpr double kImuRateUnit = 1.0;
 
+class GaitIo;
+
+// What the sensors read in one control step (noise already added).
+struct SensorReading {
+  robot::Angles angles{};
+  robot::Bumpers bumpers{};
+  robot::Imu imu{};
+};
+
+// A group of input units: what they carry and how they are scaled.
+struct SensorGroup {
+  const char* name;         // "angles", "bumpers", "imu"
+  int units;
+  const char* description;  // for --help: order and scaling, lines of at most 72 characters
+  void (*encode)(const GaitIo& io, const SensorReading& reading, double* units);
+};
+
+// Every group, in input order.
+const std::vector<SensorGroup>& sensor_groups();
+
+// The input layer of a gait net: the first groups of sensor_groups().
+class InputLayout {
+ public:
+  // The layout of a net with `inputs` input units; throws
+  // std::invalid_argument naming `name` when no run of groups adds up to it.
+  static InputLayout for_inputs(int inputs, const std::string& name);
+  // The groups up to and including `last` ("bumpers": the paper's 16 inputs).
+  static InputLayout through(const std::string& last);
+  int inputs() const;
+  bool has(const std::string& group) const;
+  const std::vector<const SensorGroup*>& groups() const { return groups_; }
+  bool operator==(const InputLayout& other) const { return groups_ == other.groups_; }
+  // "16 inputs (angles, bumpers) or 20 (angles, bumpers, imu)": every layout.
+  static std::string choices();
+
+ private:
+  std::vector<const SensorGroup*> groups_;
+};
+
 class GaitIo {
  public:
   // Throws std::invalid_argument unless margin >= 0.
-  explicit GaitIo(const robot::RobotModel& model, double margin = 0.1, bool imu = false);
-  // The layout of a net with `inputs` input units; throws std::invalid_argument
-  // naming `name` unless it is 16 or 20.
-  static GaitIo for_inputs(const robot::RobotModel& model, double margin, int inputs, const std::string& name);
+  explicit GaitIo(const robot::RobotModel& model, double margin = 0.1,
+                  const InputLayout& layout = InputLayout::through("bumpers"));
   double margin() const { return margin_; }
-  bool imu() const { return imu_; }
-  int inputs() const { return imu_ ? kGaitImuInputs : kGaitInputs; }
+  const InputLayout& layout() const { return layout_; }
+  int inputs() const { return layout_.inputs(); }
   double scale(int joint, double angle) const;
   double unscale(int joint, double unit) const;
   // Angle range that maps to [-1, 1].
   robot::Range span(int joint) const { return spans_[joint]; }
 
-  // inputs() units; `imu` is read only with the IMU layout.
+  // inputs() units, group by group of the layout.
   GaitInputs encode(const robot::Angles& measured, const robot::Bumpers& bumpers, const robot::Imu& imu = {}) const;
   // The output units that ask for `targets` (the teacher's labels).
   GaitOutputs encode_targets(const robot::Angles& targets) const;
   // The targets that output units ask for, clamped to the joint limits.
   robot::Angles decode(const GaitOutputs& outputs) const;
 
-  // The rule above in words, with this model's limits (for --help).
+  // The rule above in words, every group and this model's limits (for --help).
   std::string description() const;
 
  private:
   double margin_;
-  bool imu_;
+  InputLayout layout_;
   std::array<robot::Range, robot::kJoints> limits_;
   std::array<robot::Range, robot::kJoints> spans_;
 };

@@ -9,11 +9,10 @@ namespace control {
 
 void check_gait_net(const nets::Network& net, const std::string& name) {
   const int inputs = static_cast<int>(net.inputs.size());
-  if ((inputs != kGaitInputs && inputs != kGaitImuInputs) || net.outputs.size() != kGaitOutputs)
-    throw std::invalid_argument(name + ": a gait net needs " + std::to_string(kGaitInputs) + " inputs (or " +
-                                std::to_string(kGaitImuInputs) + " with the IMU) and " +
-                                std::to_string(kGaitOutputs) + " outputs, this one has " + std::to_string(inputs) +
-                                " and " + std::to_string(net.outputs.size()));
+  if (net.outputs.size() != kGaitOutputs)
+    throw std::invalid_argument(name + ": a gait net needs " + std::to_string(kGaitOutputs) +
+                                " outputs, this one has " + std::to_string(net.outputs.size()));
+  InputLayout::for_inputs(inputs, name);
 }
 
 robot::Angles decode_outputs(const GaitIo& io, const std::vector<float>& outputs, double time) {

@@ -20,10 +20,15 @@ NetPlugin::NetPlugin(const std::string& path) {
   if (!entry_) problem = "no symbol " + symbol + " (elman-export --name must be the file's name)";
   else if (entry_->abi_version != 1)
     problem = symbol + ": ABI version " + std::to_string(entry_->abi_version) + ", this ode-runner reads 1";
-  else if ((entry_->inputs != kGaitInputs && entry_->inputs != kGaitImuInputs) || entry_->outputs != kGaitOutputs)
-    problem = "a gait net needs " + std::to_string(kGaitInputs) + " inputs (or " + std::to_string(kGaitImuInputs) +
-              " with the IMU) and " + std::to_string(kGaitOutputs) + " outputs, this one has " +
-              std::to_string(entry_->inputs) + " and " + std::to_string(entry_->outputs);
+  else if (entry_->outputs != kGaitOutputs)
+    problem = "a gait net needs " + std::to_string(kGaitOutputs) + " outputs, this one has " +
+              std::to_string(entry_->outputs);
+  else
+    try {
+      InputLayout::for_inputs(entry_->inputs, "net");
+    } catch (const std::invalid_argument& e) {
+      problem = e.what();
+    }
   if (!problem.empty()) {
     dlclose(handle_);
     throw std::runtime_error(path + ": " + problem);

@@ -1,5 +1,6 @@
 #include "lib/control/trials.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -19,15 +20,15 @@ namespace control {
 namespace {
 
 // The learner of a net trial, over the gait rule its input count names.
-std::unique_ptr<robot::GaitController> net_controller(const WalkSetup& setup, const robot::RobotModel& model,
-                                                      const GaitNet& gait_net, const TrialSpec& spec,
-                                                      const TrialOptions& options) {
+std::unique_ptr<robot::GaitController> net_controller(const WalkSetup& setup, const Disturbances& disturbances,
+                                                      const robot::RobotModel& model, const GaitNet& gait_net,
+                                                      const TrialSpec& spec, const TrialOptions& options) {
   NetGaitControllerOptions net_options;
   net_options.context_init = options.context_init;
-  net_options.sensor_noise_deg = setup.disturbances.sensor_noise_deg;
-  net_options.imu_noise_deg = setup.disturbances.imu_noise_deg;
+  net_options.sensor_noise_deg = disturbances.sensor_noise_deg;
+  net_options.imu_noise_deg = disturbances.imu_noise_deg;
   net_options.noise_seed = spec.seed;
-  const GaitIo io = GaitIo::for_inputs(model, setup.margin, gait_net_inputs(gait_net), gait_net.name);
+  const GaitIo io(model, setup.margin, InputLayout::for_inputs(gait_net_inputs(gait_net), gait_net.name));
   if (gait_net.plugin) return std::make_unique<PluginGaitController>(*gait_net.plugin, io, net_options);
   return std::make_unique<NetGaitController>(gait_net.net, io, net_options);
 }
@@ -36,10 +37,11 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
                     const TrialOptions& options, const std::vector<robot::Angles>& cycle) {
   TrialResult result;
   result.spec = spec;
+  const Disturbances& disturbances = spec.condition < 0 ? setup.disturbances : options.conditions.at(spec.condition);
   robot::RobotModel model = setup.model;
   robot::RunOptions run = setup.run;
-  result.push_time = setup.disturbances.apply(spec.seed, model, run);
-  run.divergence_ends_walk = true;
+  result.push_time = disturbances.apply(spec.seed, model, run);
+  run.divergence_ends_walk = options.divergence_ends_walk;
   robot::Teacher teacher(model, setup.teacher);
   run.start_pose = teacher.start_pose();
   std::optional<robot::ReflexTeacher> reflex;
@@ -48,12 +50,12 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
 
   std::unique_ptr<robot::GaitController> learner;
   robot::GaitController* expert = nullptr;  // the controller of a teacher trial, the labeller of a net's
-  int inputs = options.label_imu ? kGaitImuInputs : kGaitInputs;
+  InputLayout layout = options.label_layout;
   if (spec.kind == ControllerKind::Net) {
     const GaitNet& gait_net = nets.at(spec.net);
     result.controller = gait_net.name;
-    learner = net_controller(setup, model, gait_net, spec, options);
-    inputs = gait_net_inputs(gait_net);
+    learner = net_controller(setup, disturbances, model, gait_net, spec, options);
+    layout = InputLayout::for_inputs(gait_net_inputs(gait_net), gait_net.name);
     if (options.label_patterns)
       expert = options.labeller == ControllerKind::Reflex ? static_cast<robot::GaitController*>(&*reflex) : &teacher;
   } else {
@@ -62,7 +64,7 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
   }
 
   RolloutOptions rollout_options;
-  rollout_options.command_noise_deg = setup.disturbances.command_noise_deg;
+  rollout_options.command_noise_deg = disturbances.command_noise_deg;
   rollout_options.seed = spec.seed;
   // A net walks alone unless a labeller answers beside it; command noise on
   // a lone net is a rollout with the net as its only controller.
@@ -78,14 +80,19 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
   TrajectoryRecorder recorder(options.record);
   std::optional<TeacherPatterns> patterns;
   if (options.label_patterns)
-    patterns.emplace(GaitIo(model, setup.margin, inputs == kGaitImuInputs), 0.0, spec.seed, &*rollout,
+    patterns.emplace(GaitIo(model, setup.margin, layout), options.input_noise_deg, spec.seed, &*rollout,
                      run.fall_angle);
   robot::ObserverList observers(patterns ? std::vector<robot::WalkObserver*>{&recorder, &*patterns}
                                   : std::vector<robot::WalkObserver*>{&recorder});
   result.summary = robot::run_walk(model, run, walking, &observers);
   result.phase_rms = phase_aligned_rms(cycle, recorder.targets());
   if (options.record) result.trajectory = recorder.text();
-  if (patterns) result.patterns = patterns->pattern_set(0, patterns->size()).patterns;
+  if (patterns) {
+    result.patterns = patterns->pattern_set(0, patterns->size()).patterns;
+    result.label_fall_time = patterns->fall_time();
+  }
+  if (spec.kind == ControllerKind::Reflex) result.ik = reflex->statistics();
+  if (spec.kind == ControllerKind::Teacher) result.ik = teacher.statistics();
   return result;
 }
 
@@ -102,13 +109,37 @@ std::vector<robot::Angles> teacher_cycle(const WalkSetup& setup) {
 std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<GaitNet>& nets,
                                     const std::vector<TrialSpec>& specs, const TrialOptions& options) {
   const std::vector<robot::Angles> cycle = teacher_cycle(setup);
+  // The yardstick of "walks", walked first unless a trial is that walk.
+  const TrialSpec reference_spec{ControllerKind::Teacher, -1, 0, setup.seed};
+  auto is_reference = [&](const TrialSpec& s) {
+    const Disturbances& d = s.condition < 0 ? setup.disturbances : options.conditions.at(s.condition);
+    return s.kind == ControllerKind::Teacher && s.seed == setup.seed && d.nominal();
+  };
+  const bool own_reference =
+      options.measure_reference && std::none_of(specs.begin(), specs.end(), is_reference);
+  const WalkSetup clean = undisturbed(setup);
+  TrialOptions reference_options;
+  reference_options.divergence_ends_walk = options.divergence_ends_walk;
+  TrialResult reference_walk;
+  std::exception_ptr reference_error;
   std::vector<TrialResult> results(specs.size());
   std::vector<std::exception_ptr> errors(specs.size());
-  std::atomic<std::size_t> next{0};
+  // Job 0 is the reference walk where there is one of its own; then the trials.
+  const std::size_t first = own_reference ? 0 : 1, jobs = specs.size() + 1;
+  std::atomic<std::size_t> next{first};
   std::mutex done_mutex;
   std::size_t done = 0;
   auto worker = [&] {
-    for (std::size_t i = next++; i < specs.size(); i = next++) {
+    for (std::size_t job = next++; job < jobs; job = next++) {
+      if (job == 0) {
+        try {
+          reference_walk = run_one(clean, {}, reference_spec, reference_options, cycle);
+        } catch (...) {
+          reference_error = std::current_exception();
+        }
+        continue;
+      }
+      const std::size_t i = job - 1;
       try {
         results[i] = run_one(setup, nets, specs[i], options, cycle);
       } catch (...) {
@@ -121,7 +152,7 @@ std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<Ga
     }
   };
   unsigned threads = options.threads > 0 ? static_cast<unsigned>(options.threads) : std::thread::hardware_concurrency();
-  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(specs.size())));
+  threads = std::max(1u, std::min<unsigned>(threads, static_cast<unsigned>(jobs - first)));
   std::vector<std::thread> pool;
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
@@ -137,11 +168,34 @@ std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<Ga
                                std::to_string(specs[i].seed) + "): " + e.what());
     }
   }
+  if (reference_error) {
+    try {
+      std::rethrow_exception(reference_error);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("the teacher's reference walk: ") + e.what());
+    }
+  }
+  if (!options.measure_reference) return results;
+  double reference = reference_walk.summary.distance;
+  if (!own_reference)
+    for (std::size_t i = 0; i < specs.size(); ++i)
+      if (is_reference(specs[i])) {
+        reference = results[i].summary.distance;
+        break;
+      }
+  for (TrialResult& r : results) r.reference_distance = reference;
   return results;
 }
 
 int gait_net_inputs(const GaitNet& gait_net) {
   return gait_net.plugin ? gait_net.plugin->entry().inputs : static_cast<int>(gait_net.net.inputs.size());
+}
+
+ControllerKind controller_kind(const std::string& name) {
+  if (name == "ellipse") return ControllerKind::Teacher;
+  if (name == "reflex") return ControllerKind::Reflex;
+  if (name == "net") return ControllerKind::Net;
+  throw std::invalid_argument("no controller \"" + name + "\" (ellipse, reflex or net)");
 }
 
 const char* teacher_name(ControllerKind kind) {
@@ -168,11 +222,8 @@ WalkSetup undisturbed(const WalkSetup& setup) {
 }
 
 bool TrialResult::walks() const {
-  return !summary.fell && summary.distance >= kWalkFraction * reference_distance;
-}
-
-void set_reference(std::vector<TrialResult>& results, double reference_distance) {
-  for (TrialResult& r : results) r.reference_distance = reference_distance;
+  if (!reference_distance) throw std::logic_error(controller + ": a walks verdict without its reference distance");
+  return !summary.fell && summary.distance >= kWalkFraction * *reference_distance;
 }
 
 std::string trials_tsv_header() {
@@ -191,7 +242,7 @@ std::string trials_tsv_row(const TrialResult& r) {
   std::snprintf(tail, sizeof tail, "\t%s\t%d\t%llu\t%s\t%.3f\t%.3f\t%.3f\t%.3f\t%d\t%.4f\n", r.controller.c_str(),
                 r.spec.trial + 1, static_cast<unsigned long long>(r.spec.seed), push, r.phase_rms.joint_deg[0],
                 r.phase_rms.joint_deg[1], r.phase_rms.joint_deg[2], r.phase_rms.all_deg, r.walks() ? 1 : 0,
-                r.reference_distance);
+                r.reference_distance.value_or(0));
   return row + tail;
 }
 

@@ -11,9 +11,11 @@
 #include <vector>
 
 #include "formats/pattern_file.h"
+#include "lib/control/gait_io.h"
 #include "lib/control/phase_alignment.h"
 #include "lib/control/walk_setup.h"
 #include "lib/nets/network.h"
+#include "lib/robot/teacher.h"
 #include "lib/robot/walk_metrics.h"
 
 namespace control {
@@ -22,6 +24,9 @@ namespace control {
 // "reflex" (robot::ReflexTeacher, closed loop) in options and tables.
 enum class ControllerKind { Net, Teacher, Reflex };
 const char* teacher_name(ControllerKind kind);  // "ellipse", "reflex"; "net" for Net
+// The one reader of those names: "ellipse", "reflex" or "net"; throws
+// std::invalid_argument naming `name` otherwise.
+ControllerKind controller_kind(const std::string& name);
 
 class NetPlugin;
 
@@ -33,7 +38,7 @@ struct GaitNet {
   std::shared_ptr<const NetPlugin> plugin;
 };
 
-// The input units of a gait net (16, or 20 with the IMU).
+// The input units of a gait net (InputLayout::for_inputs names its groups).
 int gait_net_inputs(const GaitNet& gait_net);
 
 struct TrialSpec {
@@ -41,6 +46,9 @@ struct TrialSpec {
   int net = -1;    // index into the nets, for ControllerKind::Net
   int trial = 0;   // 0-based trial number
   std::uint64_t seed = 1;  // rough floor, push time and sensor noise of this trial
+  // Index into TrialOptions::conditions (a sweep's trial list mixes them);
+  // -1: the setup's own disturbances.
+  int condition = -1;
 };
 
 struct TrialOptions {
@@ -57,7 +65,17 @@ struct TrialOptions {
   bool label_patterns = false;
   ControllerKind labeller = ControllerKind::Teacher;
   double beta = 0;
-  bool label_imu = false;  // teachers' patterns with the IMU inputs (a net's follow its input count)
+  // A teacher's patterns' input layout (a net's follows its input count).
+  InputLayout label_layout = InputLayout::through("bumpers");
+  double input_noise_deg = 0;  // Gaussian SD on the label patterns' inputs (not on what a controller sees)
+  // A diverging simulation ends its walk as a fall (in a sweep of thousands
+  // of walks), or throws (a teacher's walk that makes training data).
+  bool divergence_ends_walk = true;
+  // Walk the reference of "walks" (off for a walk that only makes data: its
+  // results then carry none, and TrialResult::walks() throws).
+  bool measure_reference = true;
+  // The disturbances TrialSpec::condition names.
+  std::vector<Disturbances> conditions;
 };
 
 struct TrialResult {
@@ -68,8 +86,13 @@ struct TrialResult {
   double push_time = -1; // gait time of the push, < 0 = none
   std::string trajectory;  // with TrialOptions::record
   std::vector<snns::Pattern> patterns;  // with TrialOptions::label_patterns, up to a fall
-  double reference_distance = 0;  // the teacher's undisturbed distance (set_reference)
-  // Did not fall and covered at least kWalkFraction of the reference distance.
+  double label_fall_time = -1;          // gait time of the fall that ended them, < 0 for none
+  robot::IkStatistics ik;  // a teacher trial's leg IK
+  // The teacher's undisturbed distance under the same robot and gait
+  // options: run_trials walks it once for all its results.
+  std::optional<double> reference_distance;
+  // Did not fall and covered at least kWalkFraction of the reference
+  // distance; throws std::logic_error for a result without its reference.
   bool walks() const;
 };
 
@@ -78,16 +101,15 @@ struct TrialResult {
 constexpr double kWalkFraction = 0.9;
 
 // The label patterns of all results in order, as one pattern set of
-// `inputs` input units (16, or 20 with the IMU) and 12 outputs.
+// `inputs` input units and 12 outputs.
 snns::PatternSet label_pattern_set(const std::vector<TrialResult>& results, int inputs);
 
 // The setup without disturbances: where the reference distance is measured.
 WalkSetup undisturbed(const WalkSetup& setup);
 
-// Sets the reference distance of every result.
-void set_reference(std::vector<TrialResult>& results, double reference_distance);
-
-// Runs every trial. A trial whose simulation diverges ends there as a fall
+// Runs every trial, and the reference walk (the teacher, undisturbed, seed
+// setup.seed; a trial that is that walk stands for it) whose distance every
+// result gets. A trial whose simulation diverges ends there as a fall
 // (summary.diverged). Throws std::runtime_error naming the trial when one
 // fails otherwise (non-finite net outputs, an IK miss) after all have stopped.
 std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<GaitNet>& nets,

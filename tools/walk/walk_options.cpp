@@ -1,11 +1,14 @@
-#include "lib/control/walk_setup.h"
+#include "tools/walk/walk_options.h"
 
 #include <cstdio>
 #include <sstream>
 #include <string>
 
-namespace control {
+namespace walk_options {
 namespace {
+
+using control::Disturbances;
+using control::WalkSetup;
 
 namespace po = cli::po;
 
@@ -75,8 +78,7 @@ std::array<double, robot::kLegs> parse_phases(const std::string& text) {
   return phases;
 }
 
-}  // namespace
-
+// "IMPULSE[@TIME]" (N·s, s) into `disturbances`; throws cli::UsageError.
 void parse_push(const std::string& text, Disturbances& disturbances) {
   const std::size_t at = text.find('@');
   disturbances.push_impulse = cli::parse_number(text.substr(0, at), "--push");
@@ -87,7 +89,9 @@ void parse_push(const std::string& text, Disturbances& disturbances) {
   }
 }
 
-void add_walk_options(po::options_description& options) {
+}  // namespace
+
+void add(po::options_description& options) {
   WalkSetup defaults;
   // clang-format off
   options.add_options()
@@ -119,7 +123,7 @@ void add_walk_options(po::options_description& options) {
     options.add_options()(o.name, po::value<int>()->default_value(o.field(defaults)), o.help);
 }
 
-WalkSetup walk_setup(const po::variables_map& vm) {
+WalkSetup setup(const po::variables_map& vm) {
   WalkSetup setup;
   for (const NumberOption& o : kNumbers) o.field(setup) = vm[o.name].as<double>() / o.option_per_field;
   for (const CountOption& o : kCounts) o.field(setup) = vm[o.name].as<int>();
@@ -143,7 +147,7 @@ WalkSetup walk_setup(const po::variables_map& vm) {
   return setup;
 }
 
-std::string walk_settings_tsv(const po::variables_map& vm) {
+std::string settings_tsv(const po::variables_map& vm) {
   std::string tsv = "option\tvalue\n";
   auto row = [&tsv](const std::string& name, const std::string& value) { tsv += name + "\t" + value + "\n"; };
   row("seed", std::to_string(vm["seed"].as<std::uint64_t>()));
@@ -162,4 +166,4 @@ std::string walk_settings_tsv(const po::variables_map& vm) {
   return tsv;
 }
 
-}  // namespace control
+}  // namespace walk_options
