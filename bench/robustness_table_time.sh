@@ -5,7 +5,7 @@
 #
 #   bench/robustness_table_time.sh TOOLS_DIR PAPER_OUT_DIR [-- ODE_RUNNER_FLAGS...]
 # e.g. bench/robustness_table_time.sh build/tools out
-# ODE_RUNNER_FLAGS (say, the physics before) are appended to every walk.
+# ODE_RUNNER_FLAGS (say, the physics before) are added to every walk.
 set -euo pipefail
 
 tools=$(cd "$1" && pwd) paper=$2
@@ -13,21 +13,15 @@ shift 2
 [ "${1:-}" = -- ] && shift
 here=$(cd "$(dirname "$0")" && pwd)
 work=$(mktemp -d)
+flags=()
+[ $# -eq 0 ] || flags=(--walk-flags "$(printf '%q ' "$@")")
 trap 'rm -rf "$work"' EXIT
-if [ $# -gt 0 ]; then
-  # A tools folder whose ode-runner adds the flags.
-  mkdir "$work/tools"
-  for t in "$tools"/*; do ln -s "$t" "$work/tools/"; done
-  rm "$work/tools/ode-runner"
-  printf '#!/bin/sh\nexec %q "$@"%s\n' "$tools/ode-runner" "$(printf ' %q' "$@")" > "$work/tools/ode-runner"
-  chmod +x "$work/tools/ode-runner"
-  tools=$work/tools
-fi
 nets=$(ls "$paper"/runs/paper-*/selected.net | tr '\n' ' ')
 noise_nets=$(ls "$paper"/runs/noise-*/selected.net | tr '\n' ' ')
-start=$(date +%s.%N)
+start=$(date +%s%N)
 "$here/../samples/robustness.sh" "$tools" "$work/table" --trials 20 --duration 60 --nets "$nets" \
-  --noise-nets "$noise_nets" > /dev/null 2> "$work/log" || { cat "$work/log" >&2; exit 1; }
-end=$(date +%s.%N)
-awk -v s="$start" -v e="$end" 'BEGIN { printf "full robustness table: %.1f s wall\n", e - s }'
+  --noise-nets "$noise_nets" "${flags[@]}" > /dev/null 2> "$work/log" ||
+  { cat "$work/log" >&2; exit 1; }
+tenths=$((($(date +%s%N) - start) / 100000000))
+echo "full robustness table: $((tenths / 10)).$((tenths % 10)) s wall"
 grep '^|' "$work/table/robustness.md"

@@ -63,7 +63,7 @@ init_params="0.0001 -0.0001 0 1 0.2"  # JE_Weights: forward weights in [-1e-4, 1
 command_noise=2
 dart_push="--push 5 --push-every 8"   # a 5 N s push in every 8 s, direction drawn
 dart_floor="--floor-roughness 0.005"
-select_conditions=("--push 7" "--floor-roughness 0.005")
+select_conditions=("push 7 N s" "rough floor 5 mm")  # ode-runner --list-conditions
 select_seed=1001                      # selection walks: seeds 1001..., the table's are 1...
 conditions="none,push 5 N s,push 7 N s,rough floor 5 mm,rough floor 1 cm,friction 0.2"
 jobs=2
@@ -130,32 +130,21 @@ late_checkpoints() {
 # farthest undisturbed without falling (else the best epoch's net).
 select_by_distance() {
   "$tools/ode-runner" "$1"/ckpt_*.net --duration "$select_walk" --context-init 0.2 --threads 1 \
-    --seed "$select_seed" --best "$1/selected.net" --selection "$1/selection.tsv" 2> "$1/selection.log" ||
-    cp "$1/best.net" "$1/selected.net"
+    --seed "$select_seed" --best "$1/selected.net" --if-none skip --selection "$1/selection.tsv" 2> "$1/selection.log"
+  [ -f "$1/selected.net" ] || cp "$1/best.net" "$1/selected.net"
 }
 # select_by_walks RUN_DIR: the checkpoint with the most walks under the
-# selection disturbances (seeds apart from the table's), then fewest falls.
+# selection conditions pooled (seeds apart from the table's), then fewest
+# falls, then farthest (ode-runner --best-by walks); none walking: the best
+# epoch's net.
 select_by_walks() {
-  local nets condition
+  local nets conditions=() condition
   mapfile -t nets < <(late_checkpoints "$1")
-  : > "$1/selection_walks.tsv"
-  for condition in "${select_conditions[@]}"; do
-    # shellcheck disable=SC2086
-    "$tools/ode-runner" "${nets[@]}" --duration "$select_walk" --trials "$select_trials" --context-init 0.2 \
-      --threads 1 --seed "$select_seed" $condition --summary - 2> /dev/null |
-      awk -v first=$([ -s "$1/selection_walks.tsv" ] && echo 0 || echo 1) 'NR > 1 || first' >> "$1/selection_walks.tsv"
-  done
-  # Most walks, then fewest falls, then farthest: ode-runner --best-by walks's
-  # rule over the pooled walks of both conditions.
-  awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-    { k = $c["controller"]; if (!(k in n)) order[++m] = k; n[k]++; w[k] += $c["walks"]; f[k] += $c["fell"]
-      d[k] += $c["distance_m"] }
-    END { best = ""
-      for (i = 1; i <= m; i++) { k = order[i]
-        if (best == "" || w[k] > w[best] || (w[k] == w[best] && (f[k] < f[best] ||
-            (f[k] == f[best] && d[k] / n[k] > d[best] / n[best])))) best = k }
-      print best }' "$1/selection_walks.tsv" > "$1/selected.txt"
-  cp "$(cat "$1/selected.txt")" "$1/selected.net"
+  for condition in "${select_conditions[@]}"; do conditions+=(--condition "$condition"); done
+  "$tools/ode-runner" "${nets[@]}" --duration "$select_walk" --trials "$select_trials" --context-init 0.2 \
+    --threads 1 --seed "$select_seed" "${conditions[@]}" --summary "$1/selection_walks.tsv" --best-by walks \
+    --best "$1/selected.net" --if-none skip --selection "$1/selection.tsv" 2> "$1/selection.log"
+  [ -f "$1/selected.net" ] || cp "$1/best.net" "$1/selected.net"
 }
 export tools learn_params init_params test_interval cycles save_every select_walk select_seed select_trials \
   first_checkpoint out command_noise dagger_walk

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Deploying the pipeline's best net: exports the net that samples/paper.sh
-# shows (the best walking paper run) as C and as ONNX, compiles a tiny
+# shows (OUT_DIR/shown.net, the best walking paper run's) as C and as ONNX, compiles a tiny
 # standalone C program around the C (samples/export/replay.c) and replays the
 # generalisation set through it, checking it against elman-test bit for bit;
 # with ONNX Runtime installed by the build (BUILD_DIR/onnxruntime), the ONNX
@@ -16,18 +16,9 @@ here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-build} out=${2:-out}
 [ "${1:-}" = -h ] || [ "${1:-}" = --help ] && { sed -n '2,12p' "$0"; exit 0; }
 tools=$(cd "$build/tools" && pwd)
-[ -f "$out/table5.tsv" ] || { echo "export.sh: $out/table5.tsv is missing: run samples/paper.sh first" >&2; exit 1; }
+net=$out/shown.net
+[ -f "$net" ] || { echo "export.sh: $net is missing: run samples/paper.sh first" >&2; exit 1; }
 cc=${CC:-cc}
-
-# The same choice as paper.sh's figures: the paper run whose selected net
-# walks farthest, else the first seed's.
-best_run=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-  $c["kind"] == "paper" && $c["selected_walks"] == 1 && (best == "" || $c["selected_distance_m"] > d) {
-    best = $c["kind"] "-" $c["seed"]; d = $c["selected_distance_m"] }
-  END { print best }' "$out/table5.tsv")
-[ -n "$best_run" ] || best_run=$(basename "$(ls -d "$out"/runs/paper-* | head -1)")
-net=$out/runs/$best_run/best.net
-[ -f "$out/runs/$best_run/selected.net" ] && net=$out/runs/$best_run/selected.net
 dest=$out/export
 mkdir -p "$dest"
 echo "export.sh: exporting $net" >&2
@@ -55,10 +46,10 @@ if [ -d "$ort/onnxruntime-node" ] && command -v node > /dev/null; then
   # The first state: the model's metadata entry initial_state, which is
   # also what gait_reset sets.
   sed -n 's/^  s->context\[[0-9]*\] = \([^f]*\)f;.*/\1/p' "$dest/gait.c" | paste -sd' ' > "$dest/initial_state.txt"
-  NODE_PATH=$ort node "$here/../tests/export/ort_replay.js" "$dest/gait.onnx" "$dest/gen_inputs.tsv" \
+  NODE_PATH=$ort node "$here/export/ort_replay.js" "$dest/gait.onnx" "$dest/gen_inputs.tsv" \
     "$dest/outputs_ours.tsv" 1e-6 "$dest/initial_state.txt" 2> /dev/null | sed 's/^ort_replay/export.sh: ONNX Runtime/'
 else
   echo "export.sh: ONNX Runtime not installed under $build/onnxruntime: ONNX replay skipped" >&2
 fi
-echo "export.sh: sizes: $(wc -lc < "$dest/gait.c" | awk '{print $1 " lines, " $2 " bytes"}') gait.c," \
-  "$(wc -lc < "$dest/gait.h" | awk '{print $1 " lines, " $2 " bytes"}') gait.h, $(wc -c < "$dest/gait.onnx") bytes gait.onnx"
+size() { echo "$(wc -l < "$1") lines, $(wc -c < "$1") bytes"; }
+echo "export.sh: sizes: $(size "$dest/gait.c") gait.c, $(size "$dest/gait.h") gait.h, $(wc -c < "$dest/gait.onnx") bytes gait.onnx"

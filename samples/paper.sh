@@ -94,11 +94,10 @@ column_where() {  # FILE NAME KEY VALUE
 
 log "4. walk-based selection over the checkpoints ($checkpoint_walk s walks) and the final walks ($walk s)"
 for dir in "$out"/runs/*; do
-  "$tools/ode-runner" "$dir"/ckpt_*.net --duration "$checkpoint_walk" --context-init 0.2 \
-    --selection "$dir/selection.tsv" --summary "$dir/checkpoints.tsv" 2> "$dir/checkpoints.log"
   # No selected checkpoint when every one fell: the best epoch's net stands in.
-  selected=$(column_where "$dir/selection.tsv" controller selected 1)
-  [ -z "$selected" ] || cp "$selected" "$dir/selected.net"
+  "$tools/ode-runner" "$dir"/ckpt_*.net --duration "$checkpoint_walk" --context-init 0.2 \
+    --selection "$dir/selection.tsv" --summary "$dir/checkpoints.tsv" --best "$dir/selected.net" --if-none skip \
+    2> "$dir/checkpoints.log"
 done
 # The walk-selected checkpoint walks again only where it is not the best epoch's net.
 final_nets=()
@@ -133,12 +132,19 @@ awk -f "$here/lib/baselines.awk" "$out/learn.pat" "$out/gen.pat" | into "$out/ba
 walker() { if [ -f "$1/selected.net" ]; then echo "$1/selected.net"; else echo "$1/best.net"; fi; }
 
 log "6. figures"
-best_run=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-  $c["kind"] == "paper" && $c["selected_walks"] == 1 && (best == "" || $c["selected_distance_m"] > d) {
-    best = $c["kind"] "-" $c["seed"]; d = $c["selected_distance_m"] }
-  END { print best }' "$out/table5.tsv")
-[ -n "$best_run" ] || best_run=paper-$(echo $seeds | cut -d' ' -f1)
-shown_net=$(walker "$out/runs/$best_run")
+# The net shown: the paper run's net that walks farthest in the final walk
+# (ode-runner --best-by walks over the same walks again), else the first seed's.
+paper_walkers=()
+for dir in "$out"/runs/paper-*; do paper_walkers+=("$(walker "$dir")"); done
+"$tools/ode-runner" "${paper_walkers[@]}" --duration "$walk" --context-init 0.2 --best-by walks \
+  --best "$out/shown.net" --best-name "$out/shown.txt" --if-none skip 2> "$out/shown.log"
+if [ -f "$out/shown.txt" ]; then
+  best_run=$(basename "$(dirname "$(cat "$out/shown.txt")")")
+else
+  best_run=paper-$(echo $seeds | cut -d' ' -f1)
+  cp "$(walker "$out/runs/$best_run")" "$out/shown.net"
+fi
+shown_net=$out/shown.net
 film=$(awk -v w="$walk" 'BEGIN { print (w >= 24 ? 12 : 0) }')   # a cycle once the gait has settled
 "$tools/ode-runner" --controller ellipse --duration "$walk" --record "$out/teacher_walk.tsv" 2> /dev/null
 "$tools/ode-runner" "$shown_net" --duration "$walk" --context-init 0.2 --record "$out/net_walk.tsv" 2> /dev/null

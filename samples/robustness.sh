@@ -6,7 +6,7 @@
 #
 #   samples/robustness.sh TOOLS_DIR OUT_DIR --nets "A.net B.net ..." \
 #       [--noise-nets "C.net ..."] [--trials N] [--duration S] [--quick] \
-#       [--only "LABEL,LABEL..."] [--jobs N] [--jobs-only | --merge-only]
+#       [--only "LABEL,LABEL..."] [--walk-flags "FLAGS"] [--jobs N] [--jobs-only | --merge-only]
 #   samples/robustness.sh TOOLS_DIR OUT_DIR --column NAME=WHAT [--column ...] ...
 #
 # Each column gets at least N trials: the ellipse N seeds, each net
@@ -15,8 +15,10 @@
 # (repeatable, in order) gives the columns instead: WHAT is a teacher
 # (ellipse or reflex) or the nets' files, separated by spaces. Writes OUT_DIR/robustness.md (the table)
 # and OUT_DIR/robustness.tsv (one row per walk: ode-runner's summary columns
-# but wall_seconds, then condition and column). --quick runs a shorter list
-# of conditions, --only the conditions of those labels ("none,push 5 N s").
+# but wall_seconds, then condition and column). The conditions are
+# ode-runner's (ode-runner --list-conditions); --quick runs its short list,
+# --only the conditions of those labels ("none,push 5 N s"). --walk-flags
+# adds ode-runner options to every walk (say, another physics).
 #
 # The walks are a sweep (see samples/sweep-merge.sh): OUT_DIR/robustness/
 # jobs.txt holds one ode-runner command per (condition, column), each writing
@@ -31,7 +33,7 @@ set -euo pipefail
 tools=$1 out=$2
 shift 2
 here=$(cd "$(dirname "$0")" && pwd)
-nets="" noise_nets="" trials=20 duration=120 quick=0 only="" jobs="" mode=all
+nets="" noise_nets="" trials=20 duration=120 quick=0 only="" jobs="" mode=all walk_flags=""
 columns=()
 while [ $# -gt 0 ]; do
   case $1 in
@@ -42,6 +44,7 @@ while [ $# -gt 0 ]; do
     --duration) duration=$2; shift 2 ;;
     --quick) quick=1; shift ;;
     --only) only=$2; shift 2 ;;
+    --walk-flags) walk_flags=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --jobs-only) mode=jobs; shift ;;
     --merge-only) mode=merge; shift ;;
@@ -57,31 +60,13 @@ mkdir -p "$out/robustness"
 out=$(cd "$out" && pwd)
 sweep=$out/robustness
 
-conditions=(
-  "none|"
-  "push 3 N s|--push 3" "push 5 N s|--push 5" "push 7 N s|--push 7"
-  "rough floor 2.5 mm|--floor-roughness 0.0025" "rough floor 5 mm|--floor-roughness 0.005"
-  "rough floor 1 cm|--floor-roughness 0.01"
-  "friction 0.4|--friction 0.4" "friction 0.2|--friction 0.2"
-  "payload 3 kg|--payload 3" "payload 6 kg|--payload 6"
-  "sensor noise 0.5 deg|--sensor-noise 0.5" "sensor noise 1 deg|--sensor-noise 1"
-  "sensor noise 2 deg|--sensor-noise 2"
-  "motors 50%|--motor-scale 0.5"
-)
-if [ "$quick" = 1 ]; then
-  conditions=("none|" "push 5 N s|--push 5" "rough floor 5 mm|--floor-roughness 0.005"
-              "friction 0.4|--friction 0.4" "payload 6 kg|--payload 6" "sensor noise 1 deg|--sensor-noise 1")
-fi
+mapfile -t conditions < <("$tools/ode-runner" --list-conditions "$([ "$quick" = 1 ] && echo quick || echo all)")
 if [ -n "$only" ]; then
-  chosen=()
-  IFS=, read -r -a wanted <<< "$only"
-  for label in "${wanted[@]}"; do
-    found=""
-    for entry in "${conditions[@]}"; do [ "${entry%%|*}" = "$label" ] && found=$entry; done
-    [ -n "$found" ] || { echo "robustness.sh: --only: no condition \"$label\"" >&2; exit 1; }
-    chosen+=("$found")
+  known=$("$tools/ode-runner" --list-conditions all)
+  IFS=, read -r -a conditions <<< "$only"
+  for label in "${conditions[@]}"; do
+    grep -qxF -- "$label" <<< "$known" || { echo "robustness.sh: --only: no condition \"$label\"" >&2; exit 1; }
   done
-  conditions=("${chosen[@]}")
 fi
 
 per_net() {  # trials per net so that the column has at least $trials
@@ -105,15 +90,14 @@ absolute() {
 # labels each part for the merge. Each job starts in this folder, so that the
 # nets keep the names they were given here (the table's controller column).
 write_jobs() {
-  local start runner entry label flags spec column what args part job=0
+  local start runner label spec column what args part job=0
   start="cd$(absolute "$PWD") &&"
   runner=$(absolute "$tools/ode-runner")
   rm -rf "$sweep/parts"
   mkdir -p "$sweep/parts"
   : > "$sweep/jobs.txt.tmp"
   printf 'part\tcondition\tcolumn\n' > "$sweep/parts.tsv.tmp"
-  for entry in "${conditions[@]}"; do
-    label=${entry%%|*} flags=${entry#*|}
+  for label in "${conditions[@]}"; do
     for spec in "${columns[@]}"; do
       column=${spec%%=*} what=${spec#*=}
       case $what in
@@ -123,7 +107,8 @@ write_jobs() {
       esac
       job=$((job + 1))
       part=parts/$(printf %04d "$job")
-      echo "$start${runner} ${args# } --duration $duration${flags:+ $flags} --threads 1" \
+      echo "$start${runner} ${args# } --duration $duration --condition $(printf %q "$label")${walk_flags:+ $walk_flags}" \
+           "--threads 1" \
            "--summary$(absolute "$sweep/$part.tsv") 2>$(absolute "$sweep/$part.log")" >> "$sweep/jobs.txt.tmp"
       printf '%s\t%s\t%s\n' "$part.tsv" "$label" "$column" >> "$sweep/parts.tsv.tmp"
     done
@@ -190,41 +175,20 @@ NEXT
   run_jobs
 fi
 [ -f "$sweep/settings.tsv" ] || { echo "robustness.sh: $sweep/settings.tsv: no such file (write the jobs first)" >&2; exit 1; }
-trials=$(awk -F'\t' 'NR == 2 { print $1 }' "$sweep/settings.tsv")
-duration=$(awk -F'\t' 'NR == 2 { print $2 }' "$sweep/settings.tsv")
+{ read -r _; IFS=$'\t' read -r trials duration; } < "$sweep/settings.tsv"
 "$here/sweep-merge.sh" "$sweep" "$tsv"
 
-awk -F'\t' -v trials="$trials" -v duration="$duration" '
-BEGIN { title["ellipse"] = "half-ellipse teacher"; title["paper"] = "paper nets"
-        title["noise"] = "nets trained with input noise"; title["reflex"] = "reflex teacher" }
-NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
-{
-  c = $col["condition"]; k = $col["column"]
-  if (k == "ellipse") with_ellipse = 1
-  if (!(c in seen)) { seen[c] = 1; order[++n] = c }
-  if (!(k in known)) { known[k] = 1; kinds[++m] = k }
-  runs[c, k]++
-  if ($col["fell"] == 0) alive[c, k]++
-  if ($col["walks"] == 1) walking[c, k]++
-  dist[c, k] += $col["distance_m"]
-}
-function cell(c, k) {
-  if (!runs[c, k]) return "—"
-  return sprintf("%d/%d (%d/%d), %.1f m", alive[c, k] + 0, runs[c, k], walking[c, k] + 0, runs[c, k], dist[c, k] / runs[c, k])
-}
-END {
-  printf "Survival (no fall) and, in brackets, walking (no fall and at least 90%% of the undisturbed teacher\x27s\n"
-  printf "distance), then the mean distance; %g s walks, at least %d trials per column.\n\n", duration, trials
-  head = "| disturbance |"; rule = "| --- |"
-  for (j = 1; j <= m; j++) { head = head " " ((kinds[j] in title) ? title[kinds[j]] : kinds[j]) " |"; rule = rule " --- |" }
-  print head; print rule
-  for (i = 1; i <= n; i++) {
-    c = order[i]
-    line = "| " c " |"
-    for (j = 1; j <= m; j++) line = line " " cell(c, kinds[j]) " |"
-    print line
-  }
-  if (with_ellipse) { print ""; print "The teacher is open loop: sensor noise does not reach it." }
-}' "$tsv" > "$out/robustness.md.tmp"
-mv "$out/robustness.md.tmp" "$out/robustness.md"
+# The table's names of the columns it has, and the open-loop teacher's note.
+labels=() note=()
+for spec in "${columns[@]}"; do
+  case ${spec%%=*} in
+    ellipse) labels+=(--label "ellipse=half-ellipse teacher")
+             note=(--note "The teacher is open loop: sensor noise does not reach it.") ;;
+    paper) labels+=(--label "paper=paper nets") ;;
+    noise) labels+=(--label "noise=nets trained with input noise") ;;
+    reflex) labels+=(--label "reflex=reflex teacher") ;;
+  esac
+done
+"$tools/survival-table" "$tsv" --counts-md "$out/robustness.md" --duration "$duration" --trials "$trials" \
+  "${labels[@]}" "${note[@]}"
 echo "robustness table: $out/robustness.md" >&2

@@ -123,6 +123,7 @@ void run(const po::variables_map& vm) {
   const control::ControllerStats& chosen = report.stats[report.best];
   std::fprintf(stderr, "best: %s (%.3f m)\n", chosen.controller.c_str(), chosen.mean_distance());
   cli::write_output(vm["best"].as<std::string>(), req.nets.at(chosen.net).text);
+  if (vm.count("best-name")) cli::write_output(vm["best-name"].as<std::string>(), chosen.controller + "\n");
 }
 
 }  // namespace
@@ -156,6 +157,7 @@ int main(int argc, char** argv) {
     ("summary", po::value<std::string>(), "TSV, one row per trial (- = stdout)")
     ("record", po::value<std::string>(), "full trajectory TSV of the walk (one walk only)")
     ("best", po::value<std::string>(), "write the net --best-by chooses here")
+    ("best-name", po::value<std::string>(), "with --best: write the chosen net's name (its path as given) here")
     ("if-none", po::value<std::string>()->default_value("fail"),
      "when no net qualifies for --best: fail (exit 1) or skip (write nothing)")
     ("condition", po::value<std::vector<std::string>>(), "walk under this named disturbance (repeatable)")

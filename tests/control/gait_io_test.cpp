@@ -99,7 +99,7 @@ TEST(AngleNoise, ASeedGivesTheSameNoiseAndZeroGivesNone) {
 
 TEST(GaitIo, TheImuLayoutAddsRollPitchAndRatesAfterTheBumpers) {
   const RobotModel m;
-  const GaitIo plain(m, 0.1), imu(m, 0.1, true);
+  const GaitIo plain(m, 0.1), imu(m, 0.1, control::InputLayout::through("imu"));
   EXPECT_EQ(plain.inputs(), 16);
   EXPECT_EQ(imu.inputs(), 20);
   Angles a{};
@@ -113,14 +113,33 @@ TEST(GaitIo, TheImuLayoutAddsRollPitchAndRatesAfterTheBumpers) {
   EXPECT_DOUBLE_EQ(with[17], -0.05 / control::kImuAngleUnit);
   EXPECT_DOUBLE_EQ(with[18], 0.5 / control::kImuRateUnit);
   EXPECT_DOUBLE_EQ(with[19], -2.0 / control::kImuRateUnit);
-  EXPECT_TRUE(GaitIo::for_inputs(m, 0.1, 20, "n").imu());
-  EXPECT_FALSE(GaitIo::for_inputs(m, 0.1, 16, "n").imu());
-  try {
-    GaitIo::for_inputs(m, 0.1, 17, "x.net");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "x.net: a gait net needs 16 inputs (or 20 with the IMU), this one has 17");
+}
+
+// A net's layout follows from its input count alone: the first groups that
+// add up to it, angles and bumpers always among them.
+TEST(InputLayout, TheInputCountNamesTheGroups) {
+  using control::InputLayout;
+  EXPECT_TRUE(InputLayout::for_inputs(20, "n").has("imu"));
+  EXPECT_FALSE(InputLayout::for_inputs(16, "n").has("imu"));
+  EXPECT_TRUE(InputLayout::for_inputs(16, "n") == InputLayout::through("bumpers"));
+  EXPECT_EQ(InputLayout::through("imu").inputs(), 20);
+  int units = 0;
+  for (const control::SensorGroup& g : control::sensor_groups()) units += g.units;
+  EXPECT_EQ(units, InputLayout::through(control::sensor_groups().back().name).inputs());
+  for (int bad : {0, 12, 17}) {
+    try {
+      InputLayout::for_inputs(bad, "x.net");
+      FAIL() << bad;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_EQ(std::string(e.what()), "x.net: a gait net needs 16 (angles, bumpers) or 20 (angles, bumpers, imu) "
+                                       "inputs, this one has " + std::to_string(bad));
+    }
   }
+  EXPECT_THROW(InputLayout::through("sonar"), std::invalid_argument);
+  // Every group is described in the help, with its units.
+  const std::string text = GaitIo(RobotModel()).description();
+  EXPECT_NE(text.find("  angles (units 1-12): the 12 measured joint angles"), std::string::npos) << text;
+  EXPECT_NE(text.find("  imu (units 17-20): the body's IMU"), std::string::npos) << text;
 }
 
 TEST(ImuNoise, SeededOnEveryReadingAndNothingAtZero) {

@@ -30,6 +30,24 @@ std::string tsv_value(const std::string& tsv, const std::string& column) {
   return "missing " + column;
 }
 
+// Every row's value of `name` in a TSV file.
+std::vector<std::string> column(const std::string& path, const std::string& name) {
+  std::istringstream in(test_support::read_file(path));
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream header(line);
+  int index = -1;
+  for (int i = 0; std::getline(header, cell, '\t'); ++i)
+    if (cell == name) index = i;
+  std::vector<std::string> values;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    for (int i = 0; std::getline(row, cell, '\t'); ++i)
+      if (i == index) values.push_back(cell);
+  }
+  return values;
+}
+
 control::WalkSetup short_setup(double seconds) {
   control::WalkSetup setup;
   setup.run.control_steps = static_cast<long>(seconds / setup.run.control_step);
@@ -77,9 +95,16 @@ TEST(OdeRunner, RefusesANetOfTheWrongShapeWithOneLine) {
   ASSERT_EQ(run(tool_path("elman-net") + " --inputs 2 --hidden 3 --outputs 1 -o " + dir + "/small.net").exit_code, 0);
   const auto r = run(tool_path("ode-runner") + " --net " + dir + "/small.net --duration 1 --summary " + dir + "/s.tsv");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("needs 16 inputs (or 20 with the IMU) and 12 outputs"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("small.net: a gait net needs 12 outputs, this one has 1"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(run("test -e " + dir + "/s.tsv").exit_code, 0);
+  ASSERT_EQ(run(tool_path("elman-net") + " --inputs 17 --hidden 3 --outputs 12 -o " + dir + "/wide.net").exit_code, 0);
+  const auto wide = run(tool_path("ode-runner") + " --net " + dir + "/wide.net --duration 1");
+  EXPECT_EQ(wide.exit_code, 1);
+  EXPECT_NE(wide.err.find("wide.net: a gait net needs 16 (angles, bumpers) or 20 (angles, bumpers, imu) inputs, "
+                          "this one has 17"),
+            std::string::npos)
+      << wide.err;
   const auto bad = run(tool_path("ode-runner") + " --net " + dir + "/missing.net");
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.err.find("missing.net"), std::string::npos);
@@ -125,6 +150,44 @@ TEST(OdeRunner, ShowsProgressOnlyOnATerminal) {
   EXPECT_EQ(piped.err.find("walks 0/3"), std::string::npos) << piped.err;
   EXPECT_EQ(piped.err.rfind("controller ", 0), 0u) << piped.err;  // the table comes first
   std::filesystem::remove_all(dir);
+}
+
+// Sizes a new user might try are one line at once, not an allocation failure
+// or a walk that never ends.
+TEST(OdeRunner, SizesBeyondWhatARunTakesAreOneLineAtOnce) {
+  for (const char* args : {"--trials 100000000", "--duration 1e308", "--duration 10000 --trials 100 --label-patterns /dev/null"}) {
+    const auto r = run(tool_path("ode-runner") + " --controller ellipse " + args);
+    EXPECT_EQ(r.exit_code, 1) << args;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    EXPECT_NE(r.err.find("than one run takes"), std::string::npos) << args << ": " << r.err;
+  }
+  const auto teacher = run(tool_path("ode-teacher") + " --patterns 99999999999 -o /dev/null");
+  EXPECT_EQ(teacher.exit_code, 1);
+  EXPECT_NE(teacher.err.find("--patterns 99999999999 is more than one walk keeps"), std::string::npos) << teacher.err;
+}
+
+// --condition LABEL walks exactly as that condition's own flags do, and two
+// conditions give one trial list, condition by condition.
+TEST(OdeRunner, NamedConditionsWalkAsTheirFlagsAndMixInOneList) {
+  const std::string dir = test_support::temp_dir();
+  auto walk = [&](const std::string& args, const std::string& file) {
+    const auto r = run(tool_path("ode-runner") + " --controller ellipse --trials 2 --duration 3 --threads 1 " + args +
+                       " --summary " + dir + "/" + file);
+    EXPECT_EQ(r.exit_code, 0) << args << ": " << r.err;
+    return column(dir + "/" + file, "distance_m");
+  };
+  const auto pushed = walk("--push 5", "a.tsv");
+  const auto rough = walk("--floor-roughness 0.005", "b.tsv");
+  const auto mixed = walk("--condition 'push 5 N s' --condition 'rough floor 5 mm'", "c.tsv");
+  std::vector<std::string> both = pushed;
+  both.insert(both.end(), rough.begin(), rough.end());
+  EXPECT_EQ(mixed, both);
+  EXPECT_EQ(walk("--condition 'push 5 N s'", "d.tsv"), pushed);
+  const auto labels = run(tool_path("ode-runner") + " --list-conditions");
+  EXPECT_EQ(labels.out.rfind("none\npush 3 N s\n", 0), 0u) << labels.out;
+  const auto bad = run(tool_path("ode-runner") + " --condition 'push 9 N s'");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("no condition \"push 9 N s\""), std::string::npos) << bad.err;
 }
 
 }  // namespace

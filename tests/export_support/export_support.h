@@ -114,7 +114,7 @@ inline bool onnxruntime_available() {
 std::string onnx_initial_state(const std::string& model_path);
 
 // Runs the model in ONNX Runtime over the inputs of `patterns` and compares
-// with elman-test --outputs within `tolerance` (tests/export/ort_replay.js).
+// with elman-test --outputs within `tolerance` (samples/export/ort_replay.js).
 inline test_support::RunResult onnx_check(const std::string& net, const std::string& patterns,
                                           const std::string& dir, double tolerance) {
   export_net(net, "onnx", "net", dir);
@@ -123,7 +123,7 @@ inline test_support::RunResult onnx_check(const std::string& net, const std::str
   test_support::write_file(dir + "/state.txt", onnx_initial_state(dir + "/net.onnx"));
   char tol[32];
   std::snprintf(tol, sizeof tol, "%g", tolerance);
-  return run("NODE_PATH=" + std::string(ORT_DIR) + "/node_modules node " + SOURCE_DIR + "/tests/export/ort_replay.js " +
+  return run("NODE_PATH=" + std::string(ORT_DIR) + "/node_modules node " + SOURCE_DIR + "/samples/export/ort_replay.js " +
              dir + "/net.onnx " + dir + "/inputs.tsv " + dir + "/expected.tsv " + tol + " " + dir + "/state.txt");
 }
 
