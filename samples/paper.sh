@@ -28,7 +28,7 @@ done
 [ ${#positional[@]} -ge 1 ] && build=${positional[0]}
 [ ${#positional[@]} -ge 2 ] && out=${positional[1]}
 tools=$(cd "$build/tools" && pwd)
-for t in ode-teacher elman-net elman-train elman-test ode-runner; do
+for t in ode-teacher elman-net elman-train elman-test ode-runner survival-table tsv-select; do
   [ -x "$tools/$t" ] || { echo "paper.sh: $tools/$t is missing: build first" >&2; exit 1; }
 done
 command -v gnuplot > /dev/null || { echo "paper.sh: gnuplot is missing (Debian package gnuplot-nox)" >&2; exit 1; }
@@ -66,7 +66,8 @@ export SOURCE_DATE_EPOCH=${SOURCE_DATE_EPOCH:-$(date +%s)}
 
 log "1. teacher: $patterns patterns ($split learning, the rest generalisation)"
 "$tools/ode-teacher" --patterns "$patterns" --split "$split" -o "$out/learn.pat" --test "$out/gen.pat" \
-  --summary "$out/teacher.tsv" --settings "$out/teacher_settings.tsv" 2> "$out/teacher.log"
+  --summary "$out/teacher.tsv" --settings "$out/teacher_settings.tsv" --baselines "$out/baselines.tsv" \
+  2> "$out/teacher.log"
 "$tools/ode-teacher" --patterns "$split" --input-noise "$input_noise" -o "$out/learn_noise.pat" 2> "$out/teacher_noise.log"
 
 log "2. the untrained net: Elman 16-10-12, TanH hidden, IdentityPlusBias outputs"
@@ -86,12 +87,7 @@ done | xargs -P "$jobs" -n 2 sh -c '
     --save-every '"$save_every"' --save-pattern "$dir/ckpt_%04d.net" -o "$dir/best.net" --log "$dir/log.tsv" --quiet
 ' sh
 
-# The value of column NAME in the rows of TSV FILE where column KEY equals VALUE.
-column_where() {  # FILE NAME KEY VALUE
-  awk -F'\t' -v name="$2" -v key="$3" -v value="$4" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-    $c[key] == value { print $c[name] }' "$1"
-}
-
+export PATH=$tools:$PATH  # tsv-select for the scripts in lib/
 log "4. walk-based selection over the checkpoints ($checkpoint_walk s walks) and the final walks ($walk s)"
 for dir in "$out"/runs/*; do
   # No selected checkpoint when every one fell: the best epoch's net stands in.
@@ -109,17 +105,30 @@ done
   2> "$out/final_walks.log"
 
 log "5. Table 5"
-awk -f "$here/lib/baselines.awk" "$out/learn.pat" "$out/gen.pat" | into "$out/baselines.tsv"
+# The best epoch of a training log: the tested cycle with the lowest
+# generalisation SSE (the earliest of equals), its generalisation MSE, and the
+# learning MSE of its weights: the trainNet error of the next cycle (computed
+# before that cycle's update), or for the last cycle its own.
+run_errors() {  # LOG -> best_epoch mse_learn mse_gen
+  local best gen learn
+  IFS=$'\t' read -r best gen < <(tsv-select "$1" --min test_SSE --columns cycle,test_MSE --no-header)
+  learn=$(tsv-select "$1" --where cycle=$((best + 1)) --columns MSE --no-header)
+  [ -n "$learn" ] || learn=$(tsv-select "$1" --where cycle="$best" --columns MSE --no-header)
+  printf '%s\t%s\t%s' "$best" "$learn" "$gen"
+}
+walk_of() {  # NET -> walks distance_m of its final walk, NA NA without one
+  local walk
+  walk=$(tsv-select "$out/final_walks.tsv" --where controller="$1" --columns walks,distance_m --no-header)
+  printf '%s' "${walk:-NA	NA}"
+}
 {
   printf 'kind\tseed\tbest_epoch\tmse_learn\tmse_gen\tbest_walks\tbest_distance_m\tselected\tselected_walks\tselected_distance_m\n'
   for dir in "$out"/runs/*; do
     name=$(basename "$dir") kind=${name%-*} seed=${name#*-}
-    errors=$(awk -f "$here/lib/run_errors.awk" "$dir/log.tsv")
-    walk_of() { awk -F'\t' -v net="$1" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-      $c["controller"] == net { printf "%s\t%s", $c["walks"], $c["distance_m"]; found = 1 }
-      END { if (!found) printf "NA\tNA" }' "$out/final_walks.tsv"; }
+    errors=$(run_errors "$dir/log.tsv")
     # The selected checkpoint's cycle, from its name ckpt_NNNN.net.
-    selected=$(column_where "$dir/selection.tsv" controller selected 1 | sed -n 's/.*ckpt_0*\([0-9][0-9]*\)\.net$/\1/p')
+    selected=$(tsv-select "$dir/selection.tsv" --where selected=1 --columns controller --no-header |
+               sed -n 's/.*ckpt_0*\([0-9][0-9]*\)\.net$/\1/p')
     [ -n "$selected" ] || selected=NA
     selected_net=$dir/selected.net
     cmp -s "$selected_net" "$dir/best.net" && selected_net=$dir/best.net
@@ -145,7 +154,7 @@ else
   cp "$(walker "$out/runs/$best_run")" "$out/shown.net"
 fi
 shown_net=$out/shown.net
-film=$(awk -v w="$walk" 'BEGIN { print (w >= 24 ? 12 : 0) }')   # a cycle once the gait has settled
+film=0; [ "$walk" -lt 24 ] || film=12   # a cycle once the gait has settled
 "$tools/ode-runner" --controller ellipse --duration "$walk" --record "$out/teacher_walk.tsv" 2> /dev/null
 "$tools/ode-runner" "$shown_net" --duration "$walk" --context-init 0.2 --record "$out/net_walk.tsv" 2> /dev/null
 "$here/lib/figures.sh" "$out" "$film" "$best_run"

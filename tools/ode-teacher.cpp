@@ -9,6 +9,7 @@
 #include "lib/cli/io.h"
 #include "lib/cli/tool.h"
 #include "lib/control/gait_io.h"
+#include "lib/control/teacher_patterns.h"
 #include "lib/control/trials.h"
 #include "lib/control/walk_request.h"
 #include "tools/walk/walk_options.h"
@@ -45,7 +46,7 @@ void run(const cli::po::variables_map& vm) {
   if (has_test && (split < 1 || split >= n))
     throw cli::UsageError("--split must leave patterns for both -o and --test (1 <= K < N)");
   int to_stdout = 0;
-  for (const char* o : {"output", "test", "summary", "settings", "log-trajectory"})
+  for (const char* o : {"output", "test", "summary", "settings", "log-trajectory", "baselines"})
     if (vm.count(o) && vm[o].as<std::string>() == "-") ++to_stdout;
   if (to_stdout > 1) throw cli::UsageError("only one of -o, --test, --summary, --settings, --log-trajectory can be stdout");
   if (!(vm["input-noise"].as<double>() >= 0)) throw cli::UsageError("--input-noise must not be negative");
@@ -80,8 +81,23 @@ void run(const cli::po::variables_map& vm) {
   snns::PatternSet test = patterns;
   test.patterns.assign(patterns.patterns.begin() + learn, patterns.patterns.end());
   patterns.patterns.resize(learn);
-  if (has_test) cli::write_output(vm["test"].as<std::string>(), pattern_text(test));
-  cli::write_output(vm["output"].as<std::string>(), pattern_text(patterns));
+  const std::string learn_text = pattern_text(patterns), test_text = has_test ? pattern_text(test) : "";
+  if (has_test) cli::write_output(vm["test"].as<std::string>(), test_text);
+  cli::write_output(vm["output"].as<std::string>(), learn_text);
+  if (vm.count("baselines")) {
+    // Of the sets as written, as a reader of the files sees them.
+    std::vector<std::string> names{vm["output"].as<std::string>()};
+    std::vector<snns::PatternSet> sets{snns::read_pattern_file(learn_text, names[0])};
+    if (has_test) names.push_back(vm["test"].as<std::string>()), sets.push_back(snns::read_pattern_file(test_text, names[1]));
+    const std::vector<control::PatternBaselines> levels = control::pattern_baselines(sets);
+    std::string tsv = "file\tcopy_inputs_mse\tmean_outputs_mse\n";
+    char row[64];
+    for (std::size_t i = 0; i < levels.size(); ++i) {
+      std::snprintf(row, sizeof row, "\t%.6g\t%.6g\n", levels[i].copy_inputs_mse, levels[i].mean_outputs_mse);
+      tsv += names[i] + row;
+    }
+    cli::write_output(vm["baselines"].as<std::string>(), tsv);
+  }
   if (options.record) cli::write_output(vm["log-trajectory"].as<std::string>(), walk.trajectory);
   if (vm.count("summary")) cli::write_output(vm["summary"].as<std::string>(), summary_tsv(walk.summary));
   if (vm.count("settings")) cli::write_output(vm["settings"].as<std::string>(), walk_options::settings_tsv(vm));
@@ -100,6 +116,9 @@ int main(int argc, char** argv) {
     ("test", po::value<std::string>(), "generalisation pattern file")
     ("log-trajectory", po::value<std::string>(), "full trajectory TSV per control step (see ode-runner --help)")
     ("summary", po::value<std::string>(), "walk summary TSV (- = stdout); always also on stderr")
+    ("baselines", po::value<std::string>(),
+     "Table 5's reference levels of the sets written, TSV: file, copy_inputs_mse (copying the input angles to "
+     "the outputs), mean_outputs_mse (predicting each output's mean over the -o set)")
     ("settings", po::value<std::string>(), "the walk options used, TSV \"option value\" (lengths in cm as given)")
     ("input-noise", po::value<double>()->default_value(0),
      "Gaussian SD (deg) on the angles written as inputs (and, with --imu, deg and deg/s on the IMU's)")

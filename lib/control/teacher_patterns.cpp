@@ -1,7 +1,7 @@
 #include "lib/control/teacher_patterns.h"
 
 #include <cmath>
-
+#include <stdexcept>
 
 namespace control {
 
@@ -37,6 +37,36 @@ snns::PatternSet TeacherPatterns::pattern_set(std::size_t first, std::size_t las
   set.output_units = kGaitOutputs;
   set.patterns.assign(patterns_.begin() + first, patterns_.begin() + last);
   return set;
+}
+
+std::vector<PatternBaselines> pattern_baselines(const std::vector<snns::PatternSet>& sets) {
+  if (sets.empty()) throw std::invalid_argument("reference levels of no pattern set");
+  for (const snns::PatternSet& set : sets) {
+    if (set.patterns.empty()) throw std::invalid_argument("reference levels of an empty pattern set");
+    if (set.output_units != kGaitOutputs || set.input_units < robot::kJoints)
+      throw std::invalid_argument("reference levels of a pattern set that is not a gait's (" +
+                                  std::to_string(set.input_units) + " inputs, " + std::to_string(set.output_units) +
+                                  " outputs)");
+  }
+  // The copy baseline reads the angles group, the first of every layout.
+  std::array<double, kGaitOutputs> mean{};
+  for (const snns::Pattern& p : sets.front().patterns)
+    for (int k = 0; k < kGaitOutputs; ++k) mean[k] += p.output[k];
+  for (double& m : mean) m /= static_cast<double>(sets.front().patterns.size());
+  std::vector<PatternBaselines> levels;
+  for (const snns::PatternSet& set : sets) {
+    PatternBaselines b;
+    for (const snns::Pattern& p : set.patterns)
+      for (int k = 0; k < kGaitOutputs; ++k) {
+        const double copy = static_cast<double>(p.output[k]) - p.input[k], centre = p.output[k] - mean[k];
+        b.copy_inputs_mse += copy * copy;
+        b.mean_outputs_mse += centre * centre;
+      }
+    b.copy_inputs_mse /= static_cast<double>(set.patterns.size());
+    b.mean_outputs_mse /= static_cast<double>(set.patterns.size());
+    levels.push_back(b);
+  }
+  return levels;
 }
 
 }  // namespace control

@@ -43,4 +43,15 @@ class TeacherPatterns : public robot::WalkObserver {
   std::vector<snns::Pattern> patterns_;
 };
 
+// Table 5's reference levels of gait pattern sets: the MSE (the SSE over the
+// 12 outputs per pattern, as batchman) of copying the input angles to the
+// outputs, and of predicting each output's mean over the first set.
+struct PatternBaselines {
+  double copy_inputs_mse = 0;
+  double mean_outputs_mse = 0;
+};
+// Throws std::invalid_argument for no sets, an empty set or one that is no
+// gait pattern set (12 outputs, the angles first among the inputs).
+std::vector<PatternBaselines> pattern_baselines(const std::vector<snns::PatternSet>& sets);
+
 }  // namespace control

@@ -1,6 +1,11 @@
 #include "lib/stats/table.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "lib/stats/summary.h"
 
 namespace stats {
 namespace {
@@ -48,7 +53,92 @@ Table::Table(const std::string& text, const std::string& file) : file_(file) {
                        std::to_string(fields.size()) + " fields where the header has " + std::to_string(header_.size()),
                        lines[i]);
     rows_.push_back(std::move(fields));
+    lines_.push_back(static_cast<int>(i) + 1);
   }
+}
+
+Table::Table(std::string file, std::vector<std::string> header, std::vector<std::vector<std::string>> rows,
+             std::vector<int> lines)
+    : file_(std::move(file)), header_(std::move(header)), rows_(std::move(rows)), lines_(std::move(lines)) {
+  lines_.resize(rows_.size(), 0);
+  for (std::size_t i = 0; i < header_.size(); ++i) header_text_ += (i ? "\t" : "") + header_[i];
+}
+
+namespace {
+
+double number(const Table& table, std::size_t r, std::size_t c) {
+  const std::string& cell = table.cell(r, c);
+  char* end = nullptr;
+  const double value = std::strtod(cell.c_str(), &end);
+  if (cell.empty() || *end || !std::isfinite(value))
+    throw TableError(table.file(), table.line(r), table.header()[c] + " is not a number", cell);
+  return value;
+}
+
+// A table of some of `table`'s rows, each keeping its line.
+Table rows_of(const Table& table, const std::vector<std::size_t>& kept) {
+  std::vector<std::vector<std::string>> rows;
+  std::vector<int> lines;
+  for (std::size_t r : kept) {
+    rows.push_back(table.row(r));
+    lines.push_back(table.line(r));
+  }
+  return Table(table.file(), table.header(), rows, lines);
+}
+
+std::string digits(double value) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+}  // namespace
+
+Table where(const Table& table, const std::string& column, const std::string& value) {
+  const std::size_t c = table.column(column);
+  std::vector<std::size_t> kept;
+  for (std::size_t r = 0; r < table.rows(); ++r)
+    if (table.cell(r, c) == value) kept.push_back(r);
+  return rows_of(table, kept);
+}
+
+Table smallest(const Table& table, const std::string& column) {
+  const std::size_t c = table.column(column);
+  std::vector<std::size_t> best;
+  double least = 0;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    if (table.cell(r, c).empty()) continue;
+    const double x = number(table, r, c);
+    if (best.empty() || x < least) best = {r}, least = x;
+  }
+  return rows_of(table, best);
+}
+
+Table columns(const Table& table, const std::vector<std::string>& names) {
+  std::vector<std::size_t> index;
+  for (const std::string& name : names) index.push_back(table.column(name));
+  std::vector<std::vector<std::string>> rows;
+  std::vector<int> lines;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    rows.emplace_back();
+    for (std::size_t c : index) rows.back().push_back(table.cell(r, c));
+    lines.push_back(table.line(r));
+  }
+  return Table(table.file(), names, rows, lines);
+}
+
+Table summary(const Table& table, const std::vector<std::string>& names, double confidence) {
+  if (table.rows() == 0) throw std::invalid_argument(table.file() + ": no rows to sum up");
+  std::vector<std::string> header{"n", "df"}, row{std::to_string(table.rows()), std::to_string(table.rows() - 1)};
+  for (const std::string& name : names) {
+    const std::size_t c = table.column(name);
+    std::vector<double> values;
+    for (std::size_t r = 0; r < table.rows(); ++r) values.push_back(number(table, r, c));
+    const Summary s = summarise(values, confidence);
+    for (const char* part : {"_mean", "_sd", "_ci_lo", "_ci_hi"}) header.push_back(name + part);
+    for (double v : {s.mean, s.sd, s.lo, s.hi}) row.push_back(digits(v));
+  }
+  return Table(table.file(), header, {row});
 }
 
 bool Table::has_column(const std::string& name) const {

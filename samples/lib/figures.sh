@@ -12,8 +12,8 @@ set -euo pipefail
 out=$1 film=$2 best=$3
 here=$(cd "$(dirname "$0")" && pwd)
 fig=$out/figures
-copy_level=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-  NR == 2 { print $c["copy_inputs_mse"] }' "$out/baselines.tsv")  # the learning set's
+# The learning set's copy level (its row comes first; tsv-select on the PATH).
+copy_level=$(tsv-select "$out/baselines.tsv" --columns copy_inputs_mse --no-header | head -n 1)
 
 plot() {  # $1 = name, $2 = gnuplot commands (after terminal and output are set), $3 = size
   local name=$1 body=$2 size=${3:-1200,700}
@@ -62,7 +62,7 @@ film_plot() {  # $1 = name, $2 = data, $3 = title
 film_plot fig7_teacher_gait "$fig/teacher_film.dat" "Half-ellipse gait (teacher), side view, one cycle from t = $film s (dark: left legs)"
 film_plot fig8_neural_gait "$fig/net_film.dat" "Neural gait ($best), side view, one cycle from t = $film s (dark: left legs)"
 
-to=$(awk -v f="$film" 'BEGIN { print f + 12 }')
+to=$((film + 12))
 plot joint_angles "set datafile separator '\t'; set datafile columnheaders; set multiplot layout 3,1 title 'Front left leg: measured joint angles, teacher and net';
   set xrange [$film:$to]; set grid; set ylabel 'hip (deg)';
   plot '$out/teacher_walk.tsv' using 't_s':'measured_FL_hip_deg' with lines lw 2 title 'teacher',

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# report.md for paper.sh's output folder.
+# report.md for paper.sh's output folder (tsv-select on the PATH).
 set -euo pipefail
 out=$1 best=$2
-col() { awk -F'\t' -v name="$2" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next } NR == 2 { print $c[name] }' "$1"; }
+# Column NAME of the walk summary FILE (one row).
+col() { tsv-select "$1" --columns "$2" --no-header; }
 # The teacher's walk options as ode-teacher --settings wrote them.
-setting() { awk -F'\t' -v name="$1" 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-  $c["option"] == name { print $c["value"] }' "$out/teacher_settings.tsv"; }
+setting() { tsv-select "$out/teacher_settings.tsv" --where option="$1" --columns value --no-header; }
 cat <<MD
 # Neural gait control, reproduced
 
