@@ -40,7 +40,7 @@ done
 [ ${#positional[@]} -ge 1 ] && build=${positional[0]}
 [ ${#positional[@]} -ge 2 ] && out=${positional[1]}
 tools=$(cd "$build/tools" && pwd)
-for t in ode-teacher elman-net elman-train ode-runner snns-fmt survival-table; do
+for t in ode-teacher elman-net elman-train ode-runner snns-fmt survival-table sweep-merge; do
   [ -x "$tools/$t" ] || { echo "beyond.sh: $tools/$t is missing: build first" >&2; exit 1; }
 done
 command -v parallel > /dev/null || { echo "beyond.sh: GNU parallel is missing (Debian package parallel)" >&2; exit 1; }

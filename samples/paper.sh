@@ -28,7 +28,7 @@ done
 [ ${#positional[@]} -ge 1 ] && build=${positional[0]}
 [ ${#positional[@]} -ge 2 ] && out=${positional[1]}
 tools=$(cd "$build/tools" && pwd)
-for t in ode-teacher elman-net elman-train elman-test ode-runner survival-table tsv-select; do
+for t in ode-teacher elman-net elman-train elman-test ode-runner survival-table tsv-select sweep-merge; do
   [ -x "$tools/$t" ] || { echo "paper.sh: $tools/$t is missing: build first" >&2; exit 1; }
 done
 command -v gnuplot > /dev/null || { echo "paper.sh: gnuplot is missing (Debian package gnuplot-nox)" >&2; exit 1; }

@@ -20,7 +20,7 @@
 # --only the conditions of those labels ("none,push 5 N s"). --walk-flags
 # adds ode-runner options to every walk (say, another physics).
 #
-# The walks are a sweep (see samples/sweep-merge.sh): OUT_DIR/robustness/
+# The walks are a sweep (see sweep-merge --help): OUT_DIR/robustness/
 # jobs.txt holds one ode-runner command per (condition, column), each writing
 # its own part, and the parts are merged in table order. By default GNU
 # parallel runs the jobs on this machine's cores (--jobs N: N at a time),
@@ -176,7 +176,7 @@ NEXT
 fi
 [ -f "$sweep/settings.tsv" ] || { echo "robustness.sh: $sweep/settings.tsv: no such file (write the jobs first)" >&2; exit 1; }
 { read -r _; IFS=$'\t' read -r trials duration; } < "$sweep/settings.tsv"
-"$here/sweep-merge.sh" "$sweep" "$tsv"
+"$tools/sweep-merge" "$sweep" "$tsv"
 
 # The table's names of the columns it has, and the open-loop teacher's note.
 labels=() note=()

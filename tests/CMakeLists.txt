@@ -73,17 +73,19 @@ foreach(suite export_tests export_interop_tests)
   add_dependencies(${suite} onnxruntime-node)
 endforeach()
 # pipeline: samples/paper.sh --reduced end to end, and its pictures.
-add_suite(pipeline pipeline WHOLE TOOLS ode-teacher elman-net elman-train elman-test ode-runner elman-export)
+add_suite(pipeline pipeline WHOLE TOOLS ode-teacher elman-net elman-train elman-test ode-runner elman-export
+          survival-table tsv-select sweep-merge)
 add_suite(viewer sim WHOLE TOOLS ode-runner)
 # pipeline: samples/beyond.sh --reduced end to end (issue 13's experiment).
-add_suite(beyond pipeline WHOLE LIBS snns_formats TOOLS ode-teacher elman-net elman-train ode-runner snns-fmt survival-table)
+add_suite(beyond pipeline WHOLE LIBS snns_formats TOOLS ode-teacher elman-net elman-train ode-runner snns-fmt survival-table
+          sweep-merge)
 # unit: Wilson intervals, Fisher exact tests and survival-table.
-add_suite(stats unit LIBS stats TOOLS survival-table)
-# unit: samples/sweep-merge.sh on parts the tests write.
-add_suite(sweep unit)
+add_suite(stats unit LIBS stats TOOLS survival-table tsv-select)
+# unit: sweep-merge on parts the tests write.
+add_suite(sweep unit TOOLS sweep-merge)
 # cluster: a small sweep through GNU parallel over ssh and a Slurm job array,
 # each with daemons the test starts itself (skipped where they cannot start).
-add_suite(cluster cluster TOOLS ode-runner elman-net)
+add_suite(cluster cluster TOOLS ode-runner elman-net survival-table sweep-merge)
 # unit: the fuzz targets replayed on their kept corpus (tests/fuzz/replay.cmake).
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay.cmake)
 

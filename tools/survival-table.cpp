@@ -16,7 +16,7 @@ namespace po = cli::po;
 
 const char* kDetails =
     "Input: merged walk TSVs (FILE..., \"-\" or none: standard input; several are\n"
-    "pooled), such as samples/sweep-merge.sh writes: a header row, then one row\n"
+    "pooled), such as sweep-merge writes: a header row, then one row\n"
     "per walk in any order. It needs the columns condition (the disturbance, e.g. \"push 7 N s\"),\n"
     "column (the method), fell (0/1), walks (0/1) and distance_m; others are\n"
     "ignored. A walk survived when fell is 0 and walked when walks is 1.\n"

@@ -1,5 +1,5 @@
 #pragma once
-// The survival table of a merged walk sweep (samples/sweep-merge.sh: one row
+// The survival table of a merged walk sweep (sweep-merge: one row
 // per walk, ode-runner's --summary columns plus "condition" and "column"):
 // per method and disturbance the walks, how many survived (fell = 0) and
 // walked (walks = 1), the mean distance; as TSV, and as Markdown with Wilson

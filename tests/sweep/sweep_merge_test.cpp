@@ -1,4 +1,4 @@
-// samples/sweep-merge.sh on parts made here: the table follows the manifest,
+// sweep-merge on parts made here: the table follows the manifest,
 // not the order the parts were written in, carries the header once plus the
 // labels, leaves out wall_seconds, and refuses a missing or different part
 // with one line and no output.
@@ -31,7 +31,7 @@ class SweepMerge : public ::testing::Test {
   void TearDown() override { std::filesystem::remove_all(dir); }
 
   test_support::RunResult merge() const {
-    return run(std::string(SOURCE_DIR) + "/samples/sweep-merge.sh '" + dir + "' '" + dir + "/merged.tsv'");
+    return run(test_support::tool_path("sweep-merge") + " '" + dir + "' '" + dir + "/merged.tsv'");
   }
 
   std::string dir;
@@ -63,7 +63,7 @@ TEST_F(SweepMerge, APartWithAnotherHeaderIsRefused) {
   write_file(dir + "/parts/0002.tsv", "distance_m\tseed\n2.5\t1\n");
   const auto r = merge();
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, dir + "/parts/0002.tsv:1: another header than parts/0001.tsv's (near \"distance_m\tseed\")\n");
+  EXPECT_EQ(r.err, dir + "/parts/0002.tsv:1: another header than parts/0001.tsv's (near \"distance_m\\tseed\")\n");
   EXPECT_FALSE(std::filesystem::exists(dir + "/merged.tsv"));
 }
 
@@ -71,7 +71,7 @@ TEST_F(SweepMerge, AManifestRowWithTheWrongColumnsIsRefused) {
   write_file(dir + "/parts.tsv", "part\tcondition\tcolumn\nparts/0001.tsv\tnone\n");
   const auto r = merge();
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, dir + "/parts.tsv:2: 2 columns where the header has 3 (near \"parts/0001.tsv\tnone\")\n");
+  EXPECT_EQ(r.err, dir + "/parts.tsv:2: 2 fields where the header has 3 (near \"parts/0001.tsv\\tnone\")\n");
   EXPECT_FALSE(std::filesystem::exists(dir + "/merged.tsv"));
 }
 
