@@ -20,42 +20,14 @@ namespace {
 namespace po = cli::po;
 
 const char* const kDetails =
-    "The net controller: every control step it encodes what the robot measures\n"
-    "exactly as ode-teacher writes its patterns (below), runs one JE_Order step\n"
-    "of the net (contexts carry over), decodes the outputs into joint targets and\n"
-    "holds them as motor targets for the control step. --margin must be the one\n"
-    "the training patterns were made with.\n"
-    "The plugin controller: the same, with the net exported as C (elman-export\n"
-    "--format c --name NAME) and compiled into NAME.so, e.g.\n"
-    "cc -std=c99 -O2 -ffp-contract=off -shared -fPIC NAME.c -o NAME.so -lm;\n"
-    "it walks exactly as the .net does.\n"
-    "The reflex controller: the paper's ellipse with a posture reflex (stance paws\n"
-    "higher on the high side and end of the body, by roll and pitch and their\n"
-    "rates, --reflex-*) and touchdown on contact (a paw whose bumper closes while\n"
-    "it descends stays at that height until its stance; --no-touchdown).\n"
-    "--label-patterns: the patterns ode-teacher would write for each visited state\n"
-    "(a net's walk: in its input layout), with the outputs the labelling teacher\n"
-    "(--labels-from) gives for that state, however the robot was moved: the\n"
-    "net's targets (DAgger; --beta mixes in the teacher's), or the teacher's own\n"
-    "plus --command-noise (DART). A walk's patterns end where it falls.\n"
-    "A walk whose simulation diverges (ODE blowing up, rarely, on a rough floor)\n"
-    "ends there and counts as a fall, with a line on stderr.\n"
-    "A trial \"walks\" when it does not fall and covers at least 90% of the\n"
-    "distance the teacher walks undisturbed under the same robot and gait\n"
-    "options (run once for that reference). Trials use seeds S..S+N-1.\n"
+    "--margin must be the one the training patterns were made with. Trials use\n"
+    "seeds S..S+N-1 (--seed, --trials). --label-patterns: see \"Label patterns\";\n"
+    "--labels-from names the labelling teacher, --beta mixes in its targets.\n"
+    "--condition LABEL (repeatable; --list-conditions prints them): the walks\n"
+    "under that named disturbance, every controller's trials in every condition,\n"
+    "one trial list, condition by condition; --best and --selection pool them.\n"
     "When stderr is a terminal, it shows the walks done out of all and the time\n"
-    "left while they run (nothing of it reaches a file or a pipe).\n"
-    "--summary: TSV, one row per trial: the columns of ode-teacher --summary,\n"
-    "then controller, trial, seed, push_time_s, phase_rms_*_deg (the net's\n"
-    "targets against the teacher's, each gait period compared at its best phase),\n"
-    "walks (0/1) and reference_distance_m.\n"
-    "--condition LABEL (repeatable): the walks under that named disturbance,\n"
-    "each controller's trials in each condition, one mixed trial list (rows\n"
-    "condition by condition); --best and --selection pool them per controller.\n"
-    "--list-conditions prints the labels.\n"
-    "--record: TSV per control step, documented in lib/control/trajectory.h:\n"
-    "t_s, body x/y/z and roll/pitch/yaw, each link's centre and quaternion,\n"
-    "measured and target angles (deg), bumpers.\n";
+    "left while they run (nothing of it reaches a file or a pipe).\n";
 
 std::vector<std::string> strings(const po::variables_map& vm, const char* name) {
   return vm.count(name) ? vm[name].as<std::vector<std::string>>() : std::vector<std::string>{};
@@ -84,6 +56,7 @@ control::WalkRequest request(const po::variables_map& vm) {
   r.beta = vm["beta"].as<double>();
   r.label_imu = vm.count("label-imu") > 0;
   r.record = vm.count("record") > 0;
+  if (vm.count("filmstrip")) r.filmstrip = control::FilmstripOptions{vm["film-from"].as<double>()};
   r.select_by = control::select_by_name(vm["best-by"].as<std::string>());
   return r;
 }
@@ -109,6 +82,7 @@ void run(const po::variables_map& vm) {
 
   if (vm.count("summary")) cli::write_output(vm["summary"].as<std::string>(), report.trials_tsv());
   if (req.record) cli::write_output(vm["record"].as<std::string>(), report.results.front().trajectory);
+  if (req.filmstrip) cli::write_output(vm["filmstrip"].as<std::string>(), report.results.front().filmstrip);
   if (req.label_patterns)
     cli::write_output(vm["label-patterns"].as<std::string>(),
                       snns::write_pattern_file(control::label_patterns(report), snns::generated_at_now()));
@@ -156,6 +130,9 @@ int main(int argc, char** argv) {
     ("label-imu", "a teacher's --label-patterns with the 20 IMU inputs")
     ("summary", po::value<std::string>(), "TSV, one row per trial (- = stdout)")
     ("record", po::value<std::string>(), "full trajectory TSV of the walk (one walk only)")
+    ("filmstrip", po::value<std::string>(), "side-view filmstrip of the walk for gnuplot: 9 frames 0.5 s apart "
+                                            "(lib/control/filmstrip.h; one walk only)")
+    ("film-from", po::value<double>()->default_value(0), "gait time of the filmstrip's first frame (s)")
     ("best", po::value<std::string>(), "write the net --best-by chooses here")
     ("best-name", po::value<std::string>(), "with --best: write the chosen net's name (its path as given) here")
     ("if-none", po::value<std::string>()->default_value("fail"),
@@ -173,7 +150,8 @@ int main(int argc, char** argv) {
   walk_options::add(options);
   po::positional_options_description positional;
   positional.add("net", -1);
-  const std::string details = kDetails + control::GaitIo(robot::RobotModel()).description();
+  const std::string details =
+      kDetails + control::walks_description() + control::GaitIo(robot::RobotModel()).description();
   const cli::ToolInfo info{"ode-runner", "ode-runner [--net FILE|-]... [options]",
                            "Walks the simulated quadruped (ODE) closed loop with trained Elman nets, or with\n"
                            "the half-ellipse teacher (--controller ellipse), under optional disturbances,\n"

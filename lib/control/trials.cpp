@@ -82,11 +82,16 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
   if (options.label_patterns)
     patterns.emplace(GaitIo(model, setup.margin, layout), options.input_noise_deg, spec.seed, &*rollout,
                      run.fall_angle);
-  robot::ObserverList observers(patterns ? std::vector<robot::WalkObserver*>{&recorder, &*patterns}
-                                  : std::vector<robot::WalkObserver*>{&recorder});
+  std::optional<FilmstripRecorder> film;
+  if (options.filmstrip) film.emplace(model, *options.filmstrip);
+  std::vector<robot::WalkObserver*> watching{&recorder};
+  if (patterns) watching.push_back(&*patterns);
+  if (film) watching.push_back(&*film);
+  robot::ObserverList observers(watching);
   result.summary = robot::run_walk(model, run, walking, &observers);
   result.phase_rms = phase_aligned_rms(cycle, recorder.targets());
   if (options.record) result.trajectory = recorder.text();
+  if (film) result.filmstrip = film->text();
   if (patterns) {
     result.patterns = patterns->pattern_set(0, patterns->size()).patterns;
     result.label_fall_time = patterns->fall_time();

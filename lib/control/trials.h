@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "formats/pattern_file.h"
+#include "lib/control/filmstrip.h"
 #include "lib/control/gait_io.h"
 #include "lib/control/phase_alignment.h"
 #include "lib/control/walk_setup.h"
@@ -54,6 +55,7 @@ struct TrialSpec {
 struct TrialOptions {
   std::optional<float> context_init;  // nullopt: the net file's activations
   bool record = false;                // keep the full trajectory text
+  std::optional<FilmstripOptions> filmstrip;  // draw the walk's filmstrip (TrialResult::filmstrip)
   int threads = 0;                    // 0: one per core
   // Called after each trial with the number finished so far, one call at a
   // time (never concurrently): a progress display, for instance.
@@ -85,6 +87,7 @@ struct TrialResult {
   PhaseRms phase_rms;    // net against the teacher's cycle, by gait phase
   double push_time = -1; // gait time of the push, < 0 = none
   std::string trajectory;  // with TrialOptions::record
+  std::string filmstrip;   // with TrialOptions::filmstrip
   std::vector<snns::Pattern> patterns;  // with TrialOptions::label_patterns, up to a fall
   double label_fall_time = -1;          // gait time of the fall that ended them, < 0 for none
   robot::IkStatistics ik;  // a teacher trial's leg IK

@@ -100,6 +100,40 @@ void WalkRequest::validate() const {
     throw RequestError("up to " + number(walks * std::ceil(duration / setup.run.control_step)) +
                        " label patterns are more than one run takes (" + std::to_string(kMaxPatterns) + ")");
   if (record && walks != 1) throw RequestError("a recorded trajectory needs a single walk (one controller, one trial)");
+  if (filmstrip && walks != 1) throw RequestError("a filmstrip needs a single walk (one controller, one trial)");
+  if (filmstrip && !(filmstrip->every > 0 && filmstrip->frames >= 1))
+    throw RequestError("a filmstrip needs frames at least one control step apart");
+}
+
+std::string walks_description() {
+  return "Controllers. net: every control step it encodes what the robot measures\n"
+         "exactly as the teacher's patterns are written (below), runs one JE_Order\n"
+         "step of the net (contexts carry over), decodes the outputs into joint\n"
+         "targets and holds them as motor targets for the control step. plugin: the\n"
+         "same, with the net exported as C (elman-export --format c --name NAME) and\n"
+         "compiled into NAME.so, e.g. cc -std=c99 -O2 -ffp-contract=off -shared -fPIC\n"
+         "NAME.c -o NAME.so -lm; it walks exactly as the .net does. ellipse: the\n"
+         "paper's open-loop teacher. reflex: the ellipse with a posture reflex (stance\n"
+         "paws higher on the high side and end of the body, by roll and pitch and\n"
+         "their rates) and touchdown on contact (a paw whose bumper closes while it\n"
+         "descends stays at that height until its stance).\n"
+         "Label patterns: the patterns the teacher's walk would give for each visited\n"
+         "state (a net's walk: in its input layout), with the outputs the labelling\n"
+         "teacher gives for that state, however the robot was moved: the net's\n"
+         "targets (DAgger, the teacher's mixed in with probability beta), or the\n"
+         "teacher's own plus command noise (DART). A walk's patterns end at a fall.\n"
+         "A walk whose simulation diverges (ODE blowing up, rarely, on a rough floor)\n"
+         "ends there and counts as a fall, with a line on stderr.\n"
+         "A trial \"walks\" when it does not fall and covers at least 90% of the\n"
+         "distance the teacher walks undisturbed under the same robot and gait\n"
+         "options (walked once for that reference).\n"
+         "Summary: TSV, one row per trial: the columns of the teacher's walk summary,\n"
+         "then controller, trial, seed, push_time_s, phase_rms_*_deg (the net's\n"
+         "targets against the teacher's, each gait period compared at its best\n"
+         "phase), walks (0/1) and reference_distance_m.\n"
+         "Record: TSV per control step, documented in lib/control/trajectory.h:\n"
+         "t_s, body x/y/z and roll/pitch/yaw, each link's centre and quaternion,\n"
+         "measured and target angles (deg), bumpers.\n";
 }
 
 WalkReport run_request(const WalkRequest& request, const std::function<void(std::size_t)>& on_trial_done) {
@@ -128,6 +162,7 @@ WalkReport run_request(const WalkRequest& request, const std::function<void(std:
   TrialOptions options;
   options.context_init = request.context_init;
   options.record = request.record;
+  options.filmstrip = request.filmstrip;
   options.threads = request.threads;
   options.on_trial_done = on_trial_done;
   options.label_patterns = request.label_patterns;

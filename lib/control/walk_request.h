@@ -54,6 +54,7 @@ struct WalkRequest {
   double beta = 0;
   bool label_imu = false;  // a teacher's patterns with the IMU group
   bool record = false;     // the trajectory of the single walk
+  std::optional<FilmstripOptions> filmstrip;  // the single walk's filmstrip
   SelectBy select_by = SelectBy::Distance;
 
   // Throws RequestError for a bad value or combination.
@@ -74,6 +75,9 @@ struct WalkReport {
   // The walks of the run as text for people (a table, or one walk's summary).
   std::string text() const;
 };
+
+// The walks and controllers a request runs, in words (for --help).
+std::string walks_description();
 
 // Validates, loads the nets and runs every walk; on_trial_done as
 // TrialOptions'. Throws RequestError, snns::FileError for a bad net file and

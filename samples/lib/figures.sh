@@ -7,10 +7,9 @@
 #   footfalls              bumper (contact) diagram of both controllers
 # Each figure's plotted data range goes to figures/NAME.range (x_min x_max
 # y_min y_max, as gnuplot saw the data) so that tests can check it.
-#   figures.sh OUT FILM_START BEST_RUN
+#   figures.sh OUT FILM_START BEST_RUN   (OUT/figures/{teacher,net}_film.dat from ode-runner --filmstrip)
 set -euo pipefail
 out=$1 film=$2 best=$3
-here=$(cd "$(dirname "$0")" && pwd)
 fig=$out/figures
 # The learning set's copy level (its row comes first; tsv-select on the PATH).
 copy_level=$(tsv-select "$out/baselines.tsv" --columns copy_inputs_mse --no-header | head -n 1)
@@ -49,10 +48,8 @@ plot fig6_learning_curve "set datafile separator '\t'; set key autotitle columnh
   set yrange [*<0.005:*];
   plot ${curves%, }"
 
-# Figures 7 and 8: one gait cycle (4 s) in 9 frames, 0.5 s apart.
-for walk in teacher net; do
-  awk -v from="$film" -v every=0.5 -v frames=9 -f "$here/filmstrip.awk" "$out/${walk}_walk.tsv" > "$fig/${walk}_film.dat"
-done
+# Figures 7 and 8: one gait cycle (4 s) in 9 frames, 0.5 s apart
+# (ode-runner --filmstrip wrote figures/WALK_film.dat).
 film_plot() {  # $1 = name, $2 = data, $3 = title
   plot "$1" "set size ratio -1; set xrange [-0.4:6.4]; set yrange [-0.02:0.5]; unset ytics;
     set xtics ('t+0' 0, 't+0.5 s' 0.75, 't+1' 1.5, 't+1.5' 2.25, 't+2' 3, 't+2.5' 3.75, 't+3' 4.5, 't+3.5' 5.25, 't+4' 6);

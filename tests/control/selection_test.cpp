@@ -75,4 +75,14 @@ TEST(Selection, ByWalksTheMostWalkingTrialsThenFewestFallsThenDistance) {
   EXPECT_THROW(control::select_by_name("fastest"), std::invalid_argument);
 }
 
+// The walks verdict needs its reference: a result without one (a caller that
+// did not get it from run_trials) is an error, never "walks".
+TEST(Selection, NoWalksVerdictWithoutTheReference) {
+  control::TrialResult r = trial("a.net", 0, 2.0, false);
+  EXPECT_TRUE(r.walks());
+  r.reference_distance.reset();
+  EXPECT_THROW(r.walks(), std::logic_error);
+  EXPECT_THROW(control::summarise({r}), std::logic_error);
+}
+
 }  // namespace
