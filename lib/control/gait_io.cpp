@@ -125,10 +125,12 @@ double GaitIo::unscale(int joint, double unit) const {
   return s.lo + (unit + 1) / 2 * (s.hi - s.lo);
 }
 
-GaitInputs GaitIo::encode(const robot::Angles& measured, const robot::Bumpers& bumpers,
-                          const robot::Imu& imu) const {
+SensorReading sensor_reading(const robot::Observation& observation) {
+  return {observation.angles, observation.bumpers, observation.imu};
+}
+
+GaitInputs GaitIo::encode(const SensorReading& reading) const {
   GaitInputs u(inputs());
-  const SensorReading reading{measured, bumpers, imu};
   double* next = u.data();
   for (const SensorGroup* g : layout_.groups()) {
     g->encode(*this, reading, next);

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "lib/control/gaussian.h"
+#include "lib/robot/gait_controller.h"
 #include "lib/robot/robot_model.h"
 #include "lib/robot/simulation.h"
 
@@ -33,12 +34,15 @@ constexpr double kImuRateUnit = 1.0;
 
 class GaitIo;
 
-// What the sensors read in one control step (noise already added).
+// What the sensors read in one control step; a controller or pattern
+// writer adds its noise before encoding.
 struct SensorReading {
   robot::Angles angles{};
   robot::Bumpers bumpers{};
   robot::Imu imu{};
 };
+// The reading of an observation: the one place a new sensor's value is taken.
+SensorReading sensor_reading(const robot::Observation& observation);
 
 // A group of input units: what they carry and how they are scaled.
 struct SensorGroup {
@@ -84,7 +88,7 @@ class GaitIo {
   robot::Range span(int joint) const { return spans_[joint]; }
 
   // inputs() units, group by group of the layout.
-  GaitInputs encode(const robot::Angles& measured, const robot::Bumpers& bumpers, const robot::Imu& imu = {}) const;
+  GaitInputs encode(const SensorReading& reading) const;
   // The output units that ask for `targets` (the teacher's labels).
   GaitOutputs encode_targets(const robot::Angles& targets) const;
   // The targets that output units ask for, clamped to the joint limits.

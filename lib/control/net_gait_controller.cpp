@@ -42,7 +42,10 @@ NetGaitController::NetGaitController(const nets::Network& net, const GaitIo& io,
 }
 
 robot::Angles NetGaitController::targets(const robot::Observation& observation) {
-  const GaitInputs in = io_.encode(noise_(observation.angles), observation.bumpers, imu_noise_(observation.imu));
+  SensorReading reading = sensor_reading(observation);
+  reading.angles = noise_(reading.angles);
+  reading.imu = imu_noise_(reading.imu);
+  const GaitInputs in = io_.encode(reading);
   std::copy(in.begin(), in.end(), inputs_.begin());
   nets::je_order_step(net_, state_, inputs_.data(), outputs_.data());
   return decode_outputs(io_, outputs_, observation.time);

@@ -54,7 +54,10 @@ PluginGaitController::PluginGaitController(const NetPlugin& plugin, const GaitIo
 
 robot::Angles PluginGaitController::targets(const robot::Observation& observation) {
   // The same encoding and float conversion as NetGaitController.
-  const GaitInputs in = io_.encode(noise_(observation.angles), observation.bumpers, imu_noise_(observation.imu));
+  SensorReading reading = sensor_reading(observation);
+  reading.angles = noise_(reading.angles);
+  reading.imu = imu_noise_(reading.imu);
+  const GaitInputs in = io_.encode(reading);
   std::copy(in.begin(), in.end(), inputs_.begin());
   entry_.step(state_.data(), inputs_.data(), outputs_.data());
   return decode_outputs(io_, outputs_, observation.time);

@@ -23,7 +23,10 @@ void TeacherPatterns::control_step(const robot::Observation& obs, const robot::A
   }
   // The IMU noise is drawn only where the patterns carry the IMU, so that
   // 16-input patterns stay what they were.
-  const GaitInputs in = io_.encode(noise_(obs.angles), obs.bumpers, io_.layout().has("imu") ? imu_noise_(obs.imu) : obs.imu);
+  SensorReading reading = sensor_reading(obs);
+  reading.angles = noise_(reading.angles);
+  if (io_.layout().has("imu")) reading.imu = imu_noise_(reading.imu);
+  const GaitInputs in = io_.encode(reading);
   const GaitOutputs out = io_.encode_targets(labels_ ? labels_->label() : targets);
   snns::Pattern p;
   p.input.assign(in.begin(), in.end());

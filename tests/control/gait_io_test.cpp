@@ -40,7 +40,7 @@ TEST(GaitIo, RoundTripAndUnitOrder) {
     a[i] = r.lo + (r.hi - r.lo) * (0.05 + 0.07 * i);
   }
   const Bumpers b{true, false, false, true};
-  const control::GaitInputs in = s.encode(a, b);
+  const control::GaitInputs in = s.encode({a, b, {}});
   ASSERT_EQ(in.size(), 16u);
   for (int i = 0; i < kJoints; ++i) EXPECT_DOUBLE_EQ(in[i], s.scale(i, a[i]));
   EXPECT_EQ(in[12], 1.0);
@@ -105,7 +105,7 @@ TEST(GaitIo, TheImuLayoutAddsRollPitchAndRatesAfterTheBumpers) {
   Angles a{};
   const Bumpers b{true, false, true, false};
   const Imu reading{0.1, -0.05, 0.5, -2.0};
-  const control::GaitInputs with = imu.encode(a, b, reading), without = plain.encode(a, b, reading);
+  const control::GaitInputs with = imu.encode({a, b, reading}), without = plain.encode({a, b, reading});
   ASSERT_EQ(with.size(), 20u);
   ASSERT_EQ(without.size(), 16u);
   for (int i = 0; i < 16; ++i) EXPECT_EQ(with[i], without[i]) << i;
