@@ -10,7 +10,7 @@ namespace netexport {
 std::unique_ptr<Exporter> exporter_for(const std::string& format) {
   if (format == "c") return std::make_unique<CExporter>();
   if (format == "onnx") return std::make_unique<OnnxExporter>();
-  throw std::invalid_argument("--format must be c or onnx (near \"" + format + "\")");
+  throw std::invalid_argument("no export format \"" + format + "\" (c or onnx)");
 }
 
 void check_name(const std::string& name) {
@@ -18,7 +18,7 @@ void check_name(const std::string& name) {
   for (char ch : name)
     ok = ok && ((ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_');
   if (!ok)
-    throw std::invalid_argument("--name must be a C identifier of at most 64 characters (near \"" + name + "\")");
+    throw std::invalid_argument("the export name \"" + name + "\" is not a C identifier of at most 64 characters");
 }
 
 std::vector<std::string> unit_names(const snns::NetworkFile& file) {

@@ -122,10 +122,10 @@ TEST(ElmanExport, RefusesBadNamesFormatsAndNetsWithOneMessage) {
   const std::string exporter = tool_path("elman-export") + " --net ";
   const auto bad_name = run(exporter + net + " --format c --name 9lives -o " + dir);
   EXPECT_EQ(bad_name.exit_code, 1);
-  EXPECT_NE(bad_name.err.find("--name must be a C identifier"), std::string::npos) << bad_name.err;
+  EXPECT_NE(bad_name.err.find("is not a C identifier of at most 64 characters"), std::string::npos) << bad_name.err;
   const auto bad_format = run(exporter + net + " --format tflite --name n -o " + dir);
   EXPECT_EQ(bad_format.exit_code, 1);
-  EXPECT_NE(bad_format.err.find("--format must be c or onnx (near \"tflite\")"), std::string::npos) << bad_format.err;
+  EXPECT_NE(bad_format.err.find("no export format \"tflite\" (c or onnx)"), std::string::npos) << bad_format.err;
   test_support::write_file(dir + "/broken.net", "SNNS network definition file V1.4-3D\nno. of units : x\n");
   const auto broken = run(exporter + dir + "/broken.net --format c --name n -o " + dir);
   EXPECT_EQ(broken.exit_code, 1);
