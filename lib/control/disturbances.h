@@ -2,8 +2,9 @@
 // Everything that makes a walk harder than the nominal one, in one value:
 // the tools fill it from their options, a trial applies it to its own copies
 // of the robot model and run options, and "undisturbed" is the default value.
-// A new disturbance is a field here, a line in apply() and in operator==, and
-// its option in walk_setup.cpp.
+// A new disturbance is a field here and a line in apply() and operator==
+// (disturbances.cpp); its named condition is a line in conditions.cpp, its
+// option (if any) one in tools/walk/walk_options.cpp.
 #include <cstdint>
 #include <optional>
 

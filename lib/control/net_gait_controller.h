@@ -25,7 +25,7 @@ struct NetGaitControllerOptions {
 
 class NetGaitController : public robot::GaitController {
  public:
-  // Throws std::invalid_argument unless the net has the gait's 16 inputs and 12 outputs.
+  // Throws std::invalid_argument unless the net's inputs are a gait layout (InputLayout) and it has 12 outputs.
   NetGaitController(const nets::Network& net, const GaitIo& io, const NetGaitControllerOptions& options);
   // Throws std::runtime_error when the net's outputs are not finite.
   robot::Angles targets(const robot::Observation& observation) override;
