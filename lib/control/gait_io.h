@@ -67,7 +67,7 @@ class InputLayout {
   bool has(const std::string& group) const;
   const std::vector<const SensorGroup*>& groups() const { return groups_; }
   bool operator==(const InputLayout& other) const { return groups_ == other.groups_; }
-  // "16 inputs (angles, bumpers) or 20 (angles, bumpers, imu)": every layout.
+  // "16 (angles, bumpers) or 20 (angles, bumpers, imu)": every layout.
   static std::string choices();
 
  private:

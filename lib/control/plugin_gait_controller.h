@@ -19,8 +19,8 @@ namespace control {
 class NetPlugin {
  public:
   // Throws std::runtime_error "PATH: what is wrong" when the object cannot be
-  // loaded, has no NAME_entry, another ABI version, or not the gait's 16
-  // inputs and 12 outputs.
+  // loaded, has no NAME_entry, another ABI version, or not a gait layout's
+  // inputs (InputLayout) and 12 outputs.
   explicit NetPlugin(const std::string& path);
   ~NetPlugin();
   NetPlugin(const NetPlugin&) = delete;
