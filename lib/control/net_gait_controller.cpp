@@ -9,11 +9,10 @@ namespace control {
 
 void check_gait_net(const nets::Network& net, const std::string& name) {
   const int inputs = static_cast<int>(net.inputs.size());
-  if ((inputs != kGaitInputs && inputs != kGaitImuInputs) || net.outputs.size() != kGaitOutputs)
-    throw std::invalid_argument(name + ": a gait net needs " + std::to_string(kGaitInputs) + " inputs (or " +
-                                std::to_string(kGaitImuInputs) + " with the IMU) and " +
-                                std::to_string(kGaitOutputs) + " outputs, this one has " + std::to_string(inputs) +
-                                " and " + std::to_string(net.outputs.size()));
+  if (net.outputs.size() != kGaitOutputs)
+    throw std::invalid_argument(name + ": a gait net needs " + std::to_string(kGaitOutputs) +
+                                " outputs, this one has " + std::to_string(net.outputs.size()));
+  InputLayout::for_inputs(inputs, name);
 }
 
 robot::Angles decode_outputs(const GaitIo& io, const std::vector<float>& outputs, double time) {
@@ -43,7 +42,10 @@ NetGaitController::NetGaitController(const nets::Network& net, const GaitIo& io,
 }
 
 robot::Angles NetGaitController::targets(const robot::Observation& observation) {
-  const GaitInputs in = io_.encode(noise_(observation.angles), observation.bumpers, imu_noise_(observation.imu));
+  SensorReading reading = sensor_reading(observation);
+  reading.angles = noise_(reading.angles);
+  reading.imu = imu_noise_(reading.imu);
+  const GaitInputs in = io_.encode(reading);
   std::copy(in.begin(), in.end(), inputs_.begin());
   nets::je_order_step(net_, state_, inputs_.data(), outputs_.data());
   return decode_outputs(io_, outputs_, observation.time);

@@ -7,13 +7,12 @@
 #   footfalls              bumper (contact) diagram of both controllers
 # Each figure's plotted data range goes to figures/NAME.range (x_min x_max
 # y_min y_max, as gnuplot saw the data) so that tests can check it.
-#   figures.sh OUT FILM_START BEST_RUN
+#   figures.sh OUT FILM_START BEST_RUN   (OUT/figures/{teacher,net}_film.dat from ode-runner --filmstrip)
 set -euo pipefail
 out=$1 film=$2 best=$3
-here=$(cd "$(dirname "$0")" && pwd)
 fig=$out/figures
-copy_level=$(awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-  NR == 2 { print $c["copy_inputs_mse"] }' "$out/baselines.tsv")  # the learning set's
+# The learning set's copy level (its row comes first; tsv-select on the PATH).
+copy_level=$(tsv-select "$out/baselines.tsv" --columns copy_inputs_mse --no-header | head -n 1)
 
 plot() {  # $1 = name, $2 = gnuplot commands (after terminal and output are set), $3 = size
   local name=$1 body=$2 size=${3:-1200,700}
@@ -49,10 +48,8 @@ plot fig6_learning_curve "set datafile separator '\t'; set key autotitle columnh
   set yrange [*<0.005:*];
   plot ${curves%, }"
 
-# Figures 7 and 8: one gait cycle (4 s) in 9 frames, 0.5 s apart.
-for walk in teacher net; do
-  awk -v from="$film" -v every=0.5 -v frames=9 -f "$here/filmstrip.awk" "$out/${walk}_walk.tsv" > "$fig/${walk}_film.dat"
-done
+# Figures 7 and 8: one gait cycle (4 s) in 9 frames, 0.5 s apart
+# (ode-runner --filmstrip wrote figures/WALK_film.dat).
 film_plot() {  # $1 = name, $2 = data, $3 = title
   plot "$1" "set size ratio -1; set xrange [-0.4:6.4]; set yrange [-0.02:0.5]; unset ytics;
     set xtics ('t+0' 0, 't+0.5 s' 0.75, 't+1' 1.5, 't+1.5' 2.25, 't+2' 3, 't+2.5' 3.75, 't+3' 4.5, 't+3.5' 5.25, 't+4' 6);
@@ -62,7 +59,7 @@ film_plot() {  # $1 = name, $2 = data, $3 = title
 film_plot fig7_teacher_gait "$fig/teacher_film.dat" "Half-ellipse gait (teacher), side view, one cycle from t = $film s (dark: left legs)"
 film_plot fig8_neural_gait "$fig/net_film.dat" "Neural gait ($best), side view, one cycle from t = $film s (dark: left legs)"
 
-to=$(awk -v f="$film" 'BEGIN { print f + 12 }')
+to=$((film + 12))
 plot joint_angles "set datafile separator '\t'; set datafile columnheaders; set multiplot layout 3,1 title 'Front left leg: measured joint angles, teacher and net';
   set xrange [$film:$to]; set grid; set ylabel 'hip (deg)';
   plot '$out/teacher_walk.tsv' using 't_s':'measured_FL_hip_deg' with lines lw 2 title 'teacher',
