@@ -1,6 +1,6 @@
-# Each subfolder is one library; its sources are picked up by name.
+# Each subfolder is one library; its sources (its own subfolders' too) are picked up by name.
 function(add_project_library name)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   add_library(${name} STATIC ${sources})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
   # Compiled 8 files to a unit: their headers (Eigen, Boost) parsed once.

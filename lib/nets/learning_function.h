@@ -43,7 +43,7 @@ class LearningFunction {
 // Options shared by every learning function that has them.
 struct LearningSetup {
   // JE_Rprop and JE_Quickprop on Elman nets: reordered sums, not
-  // bit-identical to SNNS (batch_gradient.h).
+  // bit-identical to SNNS (je_batch/gradient.h).
   bool fast = false;
 };
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "lib/nets/batch_gradient.h"
+#include "lib/nets/je_batch/gradient.h"
 
 namespace nets {
 
@@ -125,7 +125,7 @@ JeTrainer JeTrainer::reference(LearnSpec spec) {
   return t;
 }
 
-JeTrainer JeTrainer::limited(LearnSpec spec, bool fast, batch::Path limit) {
+JeTrainer JeTrainer::limited(LearnSpec spec, bool fast, je_batch::Path limit) {
   JeTrainer t(std::move(spec), fast);
   t.limit_ = limit;
   return t;

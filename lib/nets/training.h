@@ -14,8 +14,8 @@
 namespace nets {
 
 class BatchGradient;
-namespace batch {
-enum class Path : int;  // batch_plan.h
+namespace je_batch {
+enum class Path : int;  // je_batch/plan.h
 }
 
 // batchman's SSE, MSE and SSEPU after trainNet()/testNet().
@@ -100,7 +100,7 @@ float quickprop_step(float value, float& g, float& p, float& s, const QuickpropO
 class JeTrainer : public LearningFunction {
  public:
   // fast: JE_Rprop and JE_Quickprop on Elman nets use reordered sums
-  // (batch_gradient.h; not bit-identical to SNNS).
+  // (je_batch/gradient.h; not bit-identical to SNNS).
   explicit JeTrainer(LearnSpec spec, bool fast = false);
   JeTrainer(JeTrainer&&) noexcept;
   JeTrainer& operator=(JeTrainer&&) noexcept;
@@ -108,9 +108,9 @@ class JeTrainer : public LearningFunction {
   // Always the plain per-pattern loop of ELMAN.md (what the batched exact
   // engine must agree with bit for bit); for checking.
   static JeTrainer reference(LearnSpec spec);
-  // The batched engine with its executors up to `limit` only (batch_plan.h),
+  // The batched engine with its executors up to `limit` only (je_batch/plan.h),
   // for checking each of them against reference().
-  static JeTrainer limited(LearnSpec spec, bool fast, batch::Path limit);
+  static JeTrainer limited(LearnSpec spec, bool fast, je_batch::Path limit);
 
   // One trainNet(): one cycle over all patterns in file order. Returns SSE.
   float train_cycle(Network& net, NetState& state, const PatternData& patterns);
@@ -153,7 +153,7 @@ class JeTrainer : public LearningFunction {
   // The gradient of JE_Rprop/JE_Quickprop for Elman nets; it runs a thread of
   // its own, so a JeTrainer is moved, never copied.
   std::unique_ptr<BatchGradient> batch_;
-  std::optional<batch::Path> limit_;       // for batch_, when limited()
+  std::optional<je_batch::Path> limit_;       // for batch_, when limited()
 };
 
 // Sections 3 and 4, exposed for the engines and the tests.

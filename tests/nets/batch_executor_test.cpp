@@ -1,4 +1,4 @@
-// Each executor of the batched engine (lib/nets/batch_executor.h) alone
+// Each executor of the batched engine (lib/nets/je_batch/executor.h) alone
 // against the plain per-pattern loop: the generic sweep and the AVX-512
 // kernel bit for bit, fast mode's executors close. The suite's name starts
 // with BatchEngine, so the portable tests run it on valgrind's CPU too
@@ -10,17 +10,17 @@
 #include <string>
 #include <vector>
 
-#include "lib/nets/batch_gradient.h"
+#include "lib/nets/je_batch/gradient.h"
 #include "lib/nets/bignet.h"
 #include "lib/nets/init.h"
-#include "lib/nets/recurrence.h"
+#include "lib/nets/je_batch/recurrence.h"
 #include "lib/nets/training.h"
 #include "random_patterns.h"
 
 namespace {
 
 using namespace nets;
-using batch::Path;
+using je_batch::Path;
 
 struct Case {
   Network net;

@@ -12,11 +12,11 @@
 #include <memory>
 #include <thread>
 
-#include "lib/nets/batch_gradient.h"
+#include "lib/nets/je_batch/gradient.h"
 #include "lib/nets/bignet.h"
 #include "lib/nets/init.h"
-#include "lib/nets/progress.h"
-#include "lib/nets/recurrence.h"
+#include "lib/nets/je_batch/handoff_counter.h"
+#include "lib/nets/je_batch/recurrence.h"
 #include "lib/nets/training.h"
 #include "random_patterns.h"
 
@@ -190,8 +190,8 @@ TEST(Recurrence, FastKernelAndFastGenericSweepAgreeClosely) {
   }
 }
 
-TEST(Progress, WaiterSeesEveryValueItWaitsFor) {
-  Progress progress;
+TEST(HandoffCounter, WaiterSeesEveryValueItWaitsFor) {
+  HandoffCounter progress;
   std::atomic<int> seen{0};
   std::thread waiter([&] {
     for (std::uint64_t v = 1; v <= 2000; ++v) {
@@ -204,9 +204,9 @@ TEST(Progress, WaiterSeesEveryValueItWaitsFor) {
   EXPECT_EQ(seen, 2000);
 }
 
-TEST(Progress, SleepingWaiterIsWoken) {
+TEST(HandoffCounter, SleepingWaiterIsWoken) {
   // Shared with the waiter, which outlives the test if the wake-up is lost.
-  auto progress = std::make_shared<Progress>();
+  auto progress = std::make_shared<HandoffCounter>();
   auto started = std::make_shared<std::atomic<bool>>(false);
   std::promise<void> returned;
   std::future<void> woken = returned.get_future();

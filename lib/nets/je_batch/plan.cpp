@@ -1,9 +1,9 @@
-#include "lib/nets/batch_plan.h"
+#include "lib/nets/je_batch/plan.h"
 
 #include <algorithm>
 #include <optional>
 
-namespace nets::batch {
+namespace nets::je_batch {
 namespace {
 
 bool same_sources(const Network& net, int a, int b) {
@@ -306,4 +306,4 @@ bool BatchPlan::fits(const Network& net) const {
          net.inputs == s.inputs && net.hidden == s.hidden && net.outputs == s.outputs && net.contexts == s.contexts;
 }
 
-}  // namespace nets::batch
+}  // namespace nets::je_batch

@@ -1,4 +1,4 @@
-#include "lib/nets/recurrence.h"
+#include "lib/nets/je_batch/recurrence.h"
 
 #include <immintrin.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The hidden/context recurrence of an Elman net, pattern after pattern, in
 // AVX-512 registers: the one pass of a cycle that cannot run across
-// patterns, so the pass everything else waits for (batch_gradient.h).
+// patterns, so the pass everything else waits for (gradient.h).
 //
 // Shape: one block of at most 15 hidden units sharing one source list, all
 // Act_TanH with Out_Identity, summing from input units and contexts; at

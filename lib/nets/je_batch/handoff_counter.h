@@ -15,7 +15,7 @@
 
 namespace nets {
 
-class Progress {
+class HandoffCounter {
  public:
   // Raises the counter to v (never lowers it) and wakes a sleeping waiter.
   void publish(std::uint64_t v) {

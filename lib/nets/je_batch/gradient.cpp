@@ -1,4 +1,4 @@
-#include "lib/nets/batch_gradient.h"
+#include "lib/nets/je_batch/gradient.h"
 
 #include <algorithm>
 
@@ -20,10 +20,10 @@ void BatchGradient::work() {
   for (std::uint64_t cycle = 1;; ++cycle) {
     jobs_.wait_for(cycle);
     if (stop_) return;
-    batch::Executor* const executor = job_.executor;
+    je_batch::Executor* const executor = job_.executor;
     // A copy on this thread's stack: the original sits among the sweeping
     // thread's busy stack slots, and reading it there would share their cache line.
-    const batch::Cycle job = *job_.cycle;
+    const je_batch::Cycle job = *job_.cycle;
     const int n = workspace_.n;
     for (int begin = 0; begin < n; begin += kChunk) {
       const int end = std::min(n, begin + kChunk);
@@ -49,16 +49,16 @@ bool BatchGradient::applies(const Network& net) {
 float BatchGradient::run(const Network& net, NetState& state, const PatternData& patterns, bool quickprop,
                          float dmax, std::vector<float>& g) {
   if (!plan_ || !plan_->fits(net)) {
-    plan_ = std::make_unique<batch::BatchPlan>(net, fast_, limit_ == batch::Path::Generic);
-    workspace_ = batch::BatchWorkspace{};
+    plan_ = std::make_unique<je_batch::BatchPlan>(net, fast_, limit_ == je_batch::Path::Generic);
+    workspace_ = je_batch::BatchWorkspace{};
     for (auto& e : executors_) e.reset();
   }
-  const batch::BatchPlan& plan = *plan_;
+  const je_batch::BatchPlan& plan = *plan_;
   last_path_ = std::min(plan.path(quickprop, dmax), limit_);
-  std::unique_ptr<batch::Executor>& executor = executors_[static_cast<int>(last_path_)];
-  if (!executor) executor = batch::make_executor(plan, last_path_);
-  const batch::Cycle cycle{net, patterns, quickprop, dmax};
-  batch::BatchWorkspace& w = workspace_;
+  std::unique_ptr<je_batch::Executor>& executor = executors_[static_cast<int>(last_path_)];
+  if (!executor) executor = je_batch::make_executor(plan, last_path_);
+  const je_batch::Cycle cycle{net, patterns, quickprop, dmax};
+  je_batch::BatchWorkspace& w = workspace_;
   w.size_for(plan, net, patterns.count);
   w.weights.load(plan, net);
   reset_contexts(net, state);

@@ -1,4 +1,4 @@
-#include "lib/nets/batch_kernels.h"
+#include "lib/nets/je_batch/kernels.h"
 
 #include <cmath>
 #include <immintrin.h>
@@ -8,7 +8,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #pragma GCC diagnostic ignored "-Wuninitialized"
 
-namespace nets::batch {
+namespace nets::je_batch {
 namespace {
 
 using Float8 = float __attribute__((vector_size(32)));
@@ -209,4 +209,4 @@ const Kernels& fused_kernels() {
   return kernels;
 }
 
-}  // namespace nets::batch
+}  // namespace nets::je_batch

@@ -1,15 +1,15 @@
 // The generic executor: the recurrence pattern by pattern over the plan's
 // unit blocks, for every net the engine applies to and every CPU; then the
-// steps across patterns (batch_steps.h) in exact lanes.
+// steps across patterns (steps.h) in exact lanes.
 #include <algorithm>
 
 #include "lib/nets/arith.h"
-#include "lib/nets/batch_executor.h"
-#include "lib/nets/batch_kernels.h"
-#include "lib/nets/batch_steps.h"
+#include "lib/nets/je_batch/executor.h"
+#include "lib/nets/je_batch/kernels.h"
+#include "lib/nets/je_batch/steps.h"
 #include "lib/nets/exact_tanh.h"
 
-namespace nets::batch {
+namespace nets::je_batch {
 namespace {
 
 void copy_runs(const std::vector<ColumnRun>& runs, const float* from, float* row) {
@@ -180,4 +180,4 @@ std::unique_ptr<Executor> make_generic_executor(const BatchPlan& plan) {
   return std::make_unique<GenericExecutor>(plan);
 }
 
-}  // namespace nets::batch
+}  // namespace nets::je_batch

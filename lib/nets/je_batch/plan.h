@@ -1,17 +1,17 @@
 #pragma once
-// The batched engine's plan (batch_gradient.h): everything that follows from
+// The batched engine's plan (gradient.h): everything that follows from
 // the net's structure alone, built once and then only read: the unit
 // blocks, which link each weight copy comes from, the slope rows' layout,
 // the recurrence kernel's record layout, and which executor runs the
-// hidden/context recurrence. Weights are not part of it (batch_workspace.h
+// hidden/context recurrence. Weights are not part of it (workspace.h
 // copies them every cycle).
 #include <utility>
 #include <vector>
 
 #include "lib/nets/network.h"
-#include "lib/nets/recurrence.h"
+#include "lib/nets/je_batch/recurrence.h"
 
-namespace nets::batch {
+namespace nets::je_batch {
 
 // Columns column .. column+length-1 of a row take sources source,
 // source+step, ... (step 1 or -1: SNNS's memory order is often descending).
@@ -128,4 +128,4 @@ struct BatchPlan {
   size_t sweep_width = 16, finish_width = 16;  // the register kernels write up to this many lanes
 };
 
-}  // namespace nets::batch
+}  // namespace nets::je_batch

@@ -1,12 +1,12 @@
 #pragma once
-// The vector kernels of the batched engine (batch_gradient.h), and the one
+// The vector kernels of the batched engine (gradient.h), and the one
 // table that picks their widest version for this CPU. Exact kernels use
 // plain IEEE float lanes without FMA, so the vector width (SSE, AVX2 or
 // AVX-512) changes no rounding; the fused ones are fast mode's.
 #include <cstddef>
 #include <cstring>
 
-namespace nets::batch {
+namespace nets::je_batch {
 
 using Float4 = float __attribute__((vector_size(16)));
 
@@ -55,4 +55,4 @@ const Kernels& exact_kernels();
 // Fast mode on AVX-512: the sums with fused multiply-adds (the errors stay exact).
 const Kernels& fused_kernels();
 
-}  // namespace nets::batch
+}  // namespace nets::je_batch

@@ -10,12 +10,12 @@
 // follows the recurrence chunk by chunk.
 //
 // The engine's parts: a plan made once from the net's structure
-// (batch_plan.h), a workspace sized from it for each cycle
-// (batch_workspace.h), and one executor per way of running the recurrence
-// (batch_executor.h): the generic sweep over the unit blocks (every CPU),
+// (plan.h), a workspace sized from it for each cycle
+// (workspace.h), and one executor per way of running the recurrence
+// (executor.h): the generic sweep over the unit blocks (every CPU),
 // recurrence.h's AVX-512 kernel (nets of BigNet's Elman shape: one TanH
 // block of up to 15 units), and in fast mode the kernel with its backward
-// step. The vector kernels are batch_kernels.h's. This class picks the
+// step. The vector kernels are kernels.h's. This class picks the
 // executor for each cycle and runs it on the two threads.
 //
 // Fast mode gives bit-identity up: the sums reordered, with fused
@@ -30,11 +30,11 @@
 #include <thread>
 #include <vector>
 
-#include "lib/nets/batch_executor.h"
-#include "lib/nets/batch_plan.h"
-#include "lib/nets/batch_workspace.h"
+#include "lib/nets/je_batch/executor.h"
+#include "lib/nets/je_batch/plan.h"
+#include "lib/nets/je_batch/workspace.h"
 #include "lib/nets/network.h"
-#include "lib/nets/progress.h"
+#include "lib/nets/je_batch/handoff_counter.h"
 #include "lib/nets/training.h"
 
 namespace nets {
@@ -43,10 +43,10 @@ class BatchGradient {
  public:
   // portable: never the AVX-512 kernel (recurrence.h), for testing the generic path.
   explicit BatchGradient(bool fast, bool portable = false)
-      : BatchGradient(fast, portable ? batch::Path::Generic : batch::Path::Backward) {}
+      : BatchGradient(fast, portable ? je_batch::Path::Generic : je_batch::Path::Backward) {}
   // limit: the last executor of Generic, Recurrence, Backward this engine may
   // take (each where the net, the CPU and the cycle allow it), for testing them one by one.
-  BatchGradient(bool fast, batch::Path limit) : fast_(fast), limit_(limit) {}
+  BatchGradient(bool fast, je_batch::Path limit) : fast_(fast), limit_(limit) {}
   ~BatchGradient();
   BatchGradient(const BatchGradient&) = delete;
   BatchGradient& operator=(const BatchGradient&) = delete;
@@ -61,30 +61,30 @@ class BatchGradient {
             std::vector<float>& g);
 
   // The executor of the last cycle run.
-  batch::Path last_path() const { return last_path_; }
+  je_batch::Path last_path() const { return last_path_; }
 
  private:
   void work();  // the second thread: finishes chunks as the sweep publishes them
 
   bool fast_;
-  batch::Path limit_;
-  batch::Path last_path_ = batch::Path::Generic;
-  std::unique_ptr<batch::BatchPlan> plan_;
-  batch::BatchWorkspace workspace_;
-  std::unique_ptr<batch::Executor> executors_[3];  // by Path, made when first needed
+  je_batch::Path limit_;
+  je_batch::Path last_path_ = je_batch::Path::Generic;
+  std::unique_ptr<je_batch::BatchPlan> plan_;
+  je_batch::BatchWorkspace workspace_;
+  std::unique_ptr<je_batch::Executor> executors_[3];  // by Path, made when first needed
 
   // A persistent second thread (starting one per cycle costs more than it
   // saves). Cycle number c hands over through the counters: jobs_ reaches c
   // when job_ is set, swept_ reaches (c << 32) + p when patterns below p are
   // swept, done_ reaches c when the worker has finished them all.
   struct Job {
-    batch::Executor* executor = nullptr;
-    const batch::Cycle* cycle = nullptr;
+    je_batch::Executor* executor = nullptr;
+    const je_batch::Cycle* cycle = nullptr;
   };
   std::thread worker_;
   Job job_;
   std::uint64_t cycle_ = 0;
-  Progress jobs_, swept_, done_;
+  HandoffCounter jobs_, swept_, done_;
   std::atomic<bool> stop_{false};
 };
 

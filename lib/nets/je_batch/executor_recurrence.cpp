@@ -1,15 +1,15 @@
 // The executors on recurrence.h's AVX-512 kernel. The kernel runs the
 // recurrence and leaves a record per pattern; the recurrence executor then
 // lays the block's activations out as rows and takes the steps across
-// patterns (batch_steps.h), exact or, in fast mode, fused. The backward
+// patterns (steps.h), exact or, in fast mode, fused. The backward
 // executor (fast mode, outputs Act_IdentityPlusBias, no tolerance, no
 // Quickprop) has the kernel's run_backward take the per-pattern backward
 // step from the records instead, and only the slope sums remain.
-#include "lib/nets/batch_executor.h"
-#include "lib/nets/batch_kernels.h"
-#include "lib/nets/batch_steps.h"
+#include "lib/nets/je_batch/executor.h"
+#include "lib/nets/je_batch/kernels.h"
+#include "lib/nets/je_batch/steps.h"
 
-namespace nets::batch {
+namespace nets::je_batch {
 namespace {
 
 class RecurrenceExecutor : public Executor {
@@ -170,4 +170,4 @@ std::unique_ptr<Executor> make_executor(const BatchPlan& plan, Path path) {
   return make_generic_executor(plan);
 }
 
-}  // namespace nets::batch
+}  // namespace nets::je_batch

@@ -1,6 +1,6 @@
-#include "lib/nets/batch_workspace.h"
+#include "lib/nets/je_batch/workspace.h"
 
-namespace nets::batch {
+namespace nets::je_batch {
 
 void BatchWeights::load(const BatchPlan& plan, const Network& net) {
   const auto fill = [&](std::vector<float>& to, const std::vector<int>& links) {
@@ -108,4 +108,4 @@ void BatchWorkspace::store_slopes(const BatchPlan& plan, const Network& net, std
     }
 }
 
-}  // namespace nets::batch
+}  // namespace nets::je_batch

@@ -1,19 +1,19 @@
 #pragma once
-// The batched engine's executors (batch_gradient.h): one per way of running
+// The batched engine's executors (gradient.h): one per way of running
 // a cycle's hidden/context recurrence, all behind one interface, each built
-// from a plan (batch_plan.h) and working in a workspace sized from it
-// (batch_workspace.h). A cycle is begin, then sweep chunk after chunk in
+// from a plan (plan.h) and working in a workspace sized from it
+// (workspace.h). A cycle is begin, then sweep chunk after chunk in
 // pattern order on one thread while finish follows chunk by chunk on
 // another (finish(b, e) only after sweep(.., e) has returned), then end.
 // A new way of running the recurrence is a new executor and a new Path.
 #include <memory>
 
-#include "lib/nets/batch_plan.h"
-#include "lib/nets/batch_workspace.h"
+#include "lib/nets/je_batch/plan.h"
+#include "lib/nets/je_batch/workspace.h"
 #include "lib/nets/network.h"
 #include "lib/nets/training.h"
 
-namespace nets::batch {
+namespace nets::je_batch {
 
 struct Cycle {
   const Network& net;
@@ -42,4 +42,4 @@ std::unique_ptr<Executor> make_generic_executor(const BatchPlan& plan);
 std::unique_ptr<Executor> make_recurrence_executor(const BatchPlan& plan);
 std::unique_ptr<Executor> make_backward_executor(const BatchPlan& plan);
 
-}  // namespace nets::batch
+}  // namespace nets::je_batch

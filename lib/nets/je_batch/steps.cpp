@@ -1,10 +1,10 @@
-#include "lib/nets/batch_steps.h"
+#include "lib/nets/je_batch/steps.h"
 
 #include <algorithm>
 
 #include "lib/nets/arith.h"
 
-namespace nets::batch {
+namespace nets::je_batch {
 namespace {
 
 float quickprop_delta_hidden(float deriv, float acc) {
@@ -211,4 +211,4 @@ void leave_outputs(const Cycle& c, const BatchWorkspace& w, NetState& state) {
   }
 }
 
-}  // namespace nets::batch
+}  // namespace nets::je_batch

@@ -1,5 +1,5 @@
 #pragma once
-// A cycle's data for the batched engine (batch_gradient.h), sized from its
+// A cycle's data for the batched engine (gradient.h), sized from its
 // plan: the weight copies (refreshed every cycle), the per-pattern rows the
 // sweep fills and the steps across patterns read, and the slope sums.
 #include <Eigen/Dense>
@@ -7,10 +7,10 @@
 #include <array>
 #include <vector>
 
-#include "lib/nets/batch_plan.h"
+#include "lib/nets/je_batch/plan.h"
 #include "lib/nets/network.h"
 
-namespace nets::batch {
+namespace nets::je_batch {
 
 // A block's weights, laid out as its links in the plan.
 struct BlockWeights {
@@ -72,4 +72,4 @@ struct BatchWorkspace {
   int rows_n_ = -1;  // the pattern count the slope rows' constant columns are laid out for
 };
 
-}  // namespace nets::batch
+}  // namespace nets::je_batch
