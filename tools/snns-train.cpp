@@ -4,11 +4,8 @@
 // per cycle, testNet() on a validation set would.
 #include <unistd.h>
 
-#include <chrono>
 #include <cstdio>
 #include <ctime>
-#include <iostream>
-#include <optional>
 
 #include "lib/cli/interrupt.h"
 #include "lib/cli/io.h"
@@ -16,66 +13,12 @@
 #include "lib/nets/files.h"
 #include "lib/nets/learning_function.h"
 #include "lib/nets/training_run.h"
+#include "tools/train/training_hooks.h"
 
 namespace {
 
 using namespace nets;
 namespace po = cli::po;
-
-std::string checkpoint_name(const std::string& pattern, int cycle) {
-  if (pattern.find('%') == std::string::npos) throw cli::UsageError("--save-pattern needs a %d-style field");
-  char buffer[4096];
-  int n = std::snprintf(buffer, sizeof buffer, pattern.c_str(), cycle);
-  if (n < 0 || static_cast<size_t>(n) >= sizeof buffer) throw cli::UsageError("bad --save-pattern");
-  return buffer;
-}
-
-std::string stopped_message(int signal_number, int cycle, int cycles, const std::vector<std::string>& kept) {
-  std::string message = std::string(signal_number == SIGINT ? "interrupted" : "terminated") + " after cycle " +
-                        std::to_string(cycle) + " of " + std::to_string(cycles) + "; kept ";
-  if (kept.empty()) message += "no files";
-  for (std::size_t i = 0; i < kept.size(); ++i) message += (i ? ", " : "") + kept[i];
-  return message + "; wrote nothing else";
-}
-
-// What the session hands back to the tool: checkpoint files, the progress
-// line on a terminal, and stopping on SIGINT/SIGTERM after the current cycle
-// (the final outputs would describe an unfinished run, so none is written).
-class SessionHooks : public SessionObserver {
- public:
-  SessionHooks(const TrainingRun& run, std::string pattern, std::vector<std::string>& kept, bool progress, int cycles)
-      : run_(run), pattern_(std::move(pattern)), kept_(kept), progress_(progress), cycles_(cycles) {}
-
-  void checkpoint(int cycle, const Network& net, const NetState& state) override {
-    kept_.push_back(checkpoint_name(pattern_, cycle));
-    cli::write_output(kept_.back(), run_.net_text(net, state));
-  }
-
-  bool stop_after(int cycle, const Errors& train) override {
-    const auto now = std::chrono::steady_clock::now();
-    if (progress_ && now - started_ > std::chrono::seconds(2) && now - last_shown_ > std::chrono::milliseconds(200)) {
-      last_shown_ = now;
-      shown_ = true;
-      std::fprintf(stderr, "\rcycle %d/%d  SSE %g   ", cycle, cycles_, train.sse);
-    }
-    return stop.requested();
-  }
-
-  void clear_progress() const {
-    if (shown_) std::fprintf(stderr, "\r%60s\r", "");
-  }
-
-  cli::StopOnInterrupt stop;
-
- private:
-  const TrainingRun& run_;
-  std::string pattern_;
-  std::vector<std::string>& kept_;
-  bool progress_;
-  int cycles_;
-  std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now(), last_shown_ = started_;
-  bool shown_ = false;
-};
 
 void run(const po::variables_map& vm) {
   const int cycles = vm["cycles"].as<int>();
