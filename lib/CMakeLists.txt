@@ -23,7 +23,7 @@ target_link_libraries(robot PUBLIC PkgConfig::ODE Eigen3::Eigen Boost::boost Thr
 # Closed-loop gait control: the trained net as a controller, the shared walk
 # options, trials with disturbances, phase-aligned comparison, trajectories.
 add_project_library(control)
-target_link_libraries(control PUBLIC robot nets ${CMAKE_DL_LIBS})
+target_link_libraries(control PUBLIC robot nets stats ${CMAKE_DL_LIBS})
 
 # Exporting a trained net: C source and ONNX. The C header carries the plugin
 # entry table's definition (export/export_entry.h) as text.

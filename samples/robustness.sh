@@ -20,9 +20,10 @@
 # --only the conditions of those labels ("none,push 5 N s"). --walk-flags
 # adds ode-runner options to every walk (say, another physics).
 #
-# The walks are a sweep (see sweep-merge --help): OUT_DIR/robustness/
-# jobs.txt holds one ode-runner command per (condition, column), each writing
-# its own part, and the parts are merged in table order. By default GNU
+# The walks are a sweep: OUT_DIR/robustness/sweep.tsv holds one part per
+# (condition, column) (lib/control/sweep.h), jobs.txt one ode-runner --sweep
+# command per part, each writing its own trial rows, and the parts are merged
+# in table order (see sweep-merge --help). By default GNU
 # parallel runs the jobs on this machine's cores (--jobs N: N at a time),
 # showing its progress bar and the time left when stderr is a terminal.
 # --jobs-only writes the job list and a Slurm array script (jobs.sbatch) and
@@ -61,18 +62,8 @@ out=$(cd "$out" && pwd)
 sweep=$out/robustness
 
 mapfile -t conditions < <("$tools/ode-runner" --list-conditions "$([ "$quick" = 1 ] && echo quick || echo all)")
-if [ -n "$only" ]; then
-  known=$("$tools/ode-runner" --list-conditions all)
-  IFS=, read -r -a conditions <<< "$only"
-  for label in "${conditions[@]}"; do
-    grep -qxF -- "$label" <<< "$known" || { echo "robustness.sh: --only: no condition \"$label\"" >&2; exit 1; }
-  done
-fi
-
-per_net() {  # trials per net so that the column has at least $trials
-  local count=$#
-  echo $(( (trials + count - 1) / count ))
-}
+# (ode-runner refuses an unknown label when it reads the sweep.)
+[ -z "$only" ] || IFS=, read -r -a conditions <<< "$only"
 
 # Words quoted for the shell, paths made absolute: a job line runs as it is
 # on any host that sees the same folders at the same paths.
@@ -85,34 +76,41 @@ absolute() {
   done
 }
 
-# The job list, one ode-runner per (condition, column) on one core (the
-# engine that runs the list decides how many at once), and the manifest that
-# labels each part for the merge. Each job starts in this folder, so that the
-# nets keep the names they were given here (the table's controller column).
+# The sweep (lib/control/sweep.h: one part per (condition, column), its
+# walks on one core; the engine that runs the list decides how many at once),
+# the job list (one ode-runner per part) and the manifest that labels each
+# part for the merge. Each job starts in this folder, so that the nets keep
+# the names they were given here (the table's controller column).
 write_jobs() {
-  local start runner label spec column what args part job=0
+  local start runner label spec column what nets part job=0
   start="cd$(absolute "$PWD") &&"
   runner=$(absolute "$tools/ode-runner")
   rm -rf "$sweep/parts"
   mkdir -p "$sweep/parts"
-  : > "$sweep/jobs.txt.tmp"
+  printf 'part\tcondition\tcontroller\tnets\ttrials\tseed\tduration\tcontext_init\n' > "$sweep/sweep.tsv.tmp"
   printf 'part\tcondition\tcolumn\n' > "$sweep/parts.tsv.tmp"
   for label in "${conditions[@]}"; do
     for spec in "${columns[@]}"; do
       column=${spec%%=*} what=${spec#*=}
-      case $what in
-        ellipse|reflex) args="--controller $what --trials $trials" ;;
-        # shellcheck disable=SC2086
-        *) args="$(quoted $what) --trials $(per_net $what) --context-init 0.2" ;;
-      esac
       job=$((job + 1))
-      part=parts/$(printf %04d "$job")
-      echo "$start${runner} ${args# } --duration $duration --condition $(printf %q "$label")${walk_flags:+ $walk_flags}" \
-           "--threads 1" \
-           "--summary$(absolute "$sweep/$part.tsv") 2>$(absolute "$sweep/$part.log")" >> "$sweep/jobs.txt.tmp"
-      printf '%s\t%s\t%s\n' "$part.tsv" "$label" "$column" >> "$sweep/parts.tsv.tmp"
+      part=$(printf %04d "$job")
+      case $what in
+        ellipse|reflex) printf '%s\t%s\t%s\t\t%s\t1\t%s\tfile\n' "$part" "$label" "$what" "$trials" "$duration" ;;
+        # Each net ceil(trials / nets) seeds, so that the column has at least $trials.
+        *) read -r -d '' -a nets <<< "$what" || true
+           printf '%s\t%s\tnet\t%s\t%s\t1\t%s\t0.2\n' "$part" "$label" "${nets[*]}" \
+             "$(( (trials + ${#nets[@]} - 1) / ${#nets[@]} ))" "$duration" ;;
+      esac >> "$sweep/sweep.tsv.tmp"
+      printf 'parts/%s.tsv\t%s\t%s\n' "$part" "$label" "$column" >> "$sweep/parts.tsv.tmp"
     done
   done
+  mv "$sweep/sweep.tsv.tmp" "$sweep/sweep.tsv"
+  "$tools/ode-runner" --sweep "$sweep/sweep.tsv" --list-parts > "$sweep/names.tmp"
+  while read -r part; do
+    echo "$start${runner} --sweep$(absolute "$sweep/sweep.tsv") --part$(quoted "$part")${walk_flags:+ $walk_flags} --threads 1" \
+         "--summary$(absolute "$sweep/parts/$part.tsv") 2>$(absolute "$sweep/parts/$part.log")"
+  done < "$sweep/names.tmp" > "$sweep/jobs.txt.tmp"
+  rm "$sweep/names.tmp"
   printf 'trials\tduration\n%s\t%s\n' "$trials" "$duration" > "$sweep/settings.tsv"
   mv "$sweep/parts.tsv.tmp" "$sweep/parts.tsv"
   mv "$sweep/jobs.txt.tmp" "$sweep/jobs.txt"

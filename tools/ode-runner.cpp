@@ -3,15 +3,18 @@
 #include <unistd.h>
 
 #include <iostream>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "formats/error.h"
 #include "formats/pattern_file.h"
 #include "formats/timestamp.h"
 #include "lib/cli/io.h"
 #include "lib/cli/progress.h"
 #include "lib/cli/tool.h"
 #include "lib/control/conditions.h"
+#include "lib/control/sweep.h"
 #include "lib/control/walk_request.h"
 #include "tools/walk/walk_options.h"
 
@@ -26,6 +29,8 @@ const char* const kDetails =
     "--condition LABEL (repeatable; --list-conditions prints them): the walks\n"
     "under that named disturbance, every controller's trials in every condition,\n"
     "one trial list, condition by condition; --best and --selection pool them.\n"
+    "--sweep FILE (lib/control/sweep.h): its parts' walks (--part: one's), their\n"
+    "trial rows to --summary; the other options give the setup every part walks.\n"
     "When stderr is a terminal, it shows the walks done out of all and the time\n"
     "left while they run (nothing of it reaches a file or a pipe).\n";
 
@@ -61,7 +66,38 @@ control::WalkRequest request(const po::variables_map& vm) {
   return r;
 }
 
+po::options_description own_options();
+
+// The trial rows of a sweep's parts (or of one), one run after another.
+void run_sweep(const po::variables_map& vm) try {
+  const cli::InputText file = cli::read_input(vm["sweep"].as<std::string>());
+  const control::Sweep sweep = control::read_sweep(file.text, file.name);
+  if (vm.count("list-parts")) {
+    for (const control::SweepPart& part : sweep.parts) std::cout << part.name << "\n";
+    return;
+  }
+  const po::options_description own = own_options();
+  for (const auto& [name, value] : vm)  // what the sweep sets, and what it does not write
+    if (!value.defaulted() && (name == "seed" || own.find_nothrow(name, false)) &&
+        !std::set<std::string>{"sweep", "part", "summary", "threads"}.count(name))
+      throw cli::UsageError("--" + name + " with --sweep: the sweep gives each part's walks, written to --summary");
+  const auto parts = control::part_requests(sweep, request(vm), [](const std::string& path) {
+    return cli::read_input(path).text;
+  }, vm.count("part") ? vm["part"].as<std::string>() : "");
+  long walks = 0;
+  for (const control::WalkRequest& part : parts) walks += part.walks();
+  cli::TerminalProgress progress(STDERR_FILENO, "walks", static_cast<std::size_t>(walks));
+  const control::SweepReport report = control::run_parts(parts, [&progress](std::size_t done) { progress.update(done); });
+  progress.clear();
+  std::cerr << report.text;
+  if (vm.count("summary")) cli::write_output(vm["summary"].as<std::string>(), report.trials_tsv);
+} catch (const stats::TableError& e) {
+  throw snns::FileError(e.file(), e.line(), e.message(), e.near());
+}
+
 void run(const po::variables_map& vm) {
+  if (vm.count("sweep")) return run_sweep(vm);
+  if (vm.count("part") || vm.count("list-parts")) throw cli::UsageError("--part and --list-parts go with --sweep");
   if (vm.count("list-conditions")) {
     for (const control::Condition& c : control::conditions())
       if (vm["list-conditions"].as<std::string>() == "all" || c.quick) std::cout << c.label << "\n";
@@ -100,9 +136,7 @@ void run(const po::variables_map& vm) {
   if (vm.count("best-name")) cli::write_output(vm["best-name"].as<std::string>(), chosen.controller + "\n");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+po::options_description own_options() {
   po::options_description options("Options");
   // clang-format off
   options.add_options()
@@ -145,8 +179,18 @@ int main(int argc, char** argv) {
      "the fewest falls, then the farthest (for disturbed walks)")
     ("selection", po::value<std::string>(), "TSV, one row per controller: trials, falls, walks, mean/min/max "
                                             "distance, selected (1 for --best's choice; none when all fell)")
-    ("threads", po::value<int>()->default_value(0), "parallel walks (0 = one per core)");
+    ("threads", po::value<int>()->default_value(0), "parallel walks (0 = one per core)")
+    ("sweep", po::value<std::string>(), "walk the parts of this sweep (TSV, lib/control/sweep.h)")
+    ("part", po::value<std::string>(), "with --sweep: only the part of this name")
+    ("list-parts", "with --sweep: print its part names and exit");
   // clang-format on
+  return options;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  po::options_description options = own_options();
   walk_options::add(options);
   po::positional_options_description positional;
   positional.add("net", -1);
