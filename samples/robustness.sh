@@ -18,7 +18,8 @@
 # but wall_seconds, then condition and column). The conditions are
 # ode-runner's (ode-runner --list-conditions); --quick runs its short list,
 # --only the conditions of those labels ("none,push 5 N s"). --walk-flags
-# adds ode-runner options to every walk (say, another physics).
+# adds ode-runner options to every walk (say, another physics; not what the
+# sweep sets: controller, nets, trials, seed, duration, condition).
 #
 # The walks are a sweep: OUT_DIR/robustness/sweep.tsv holds one part per
 # (condition, column) (lib/control/sweep.h), jobs.txt one ode-runner --sweep

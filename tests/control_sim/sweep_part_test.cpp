@@ -34,7 +34,7 @@ class SweepPart : public ::testing::Test {
     dir = test_support::temp_dir();
     const auto net = run("cd '" + dir + "' && " + tool_path("elman-net") +
                          " --inputs 16 --hidden 10 --outputs 12 --hidden-act Act_TanH --output-act "
-                         "Act_IdentityPlusBias -o a.net --seed 3");
+                         "Act_IdentityPlusBias -o a.net");
     ASSERT_EQ(net.exit_code, 0) << net.err;
     test_support::write_file(dir + "/sweep.tsv",
                              "part\tcondition\tcontroller\tnets\ttrials\tseed\tduration\tcontext_init\n"
