@@ -160,8 +160,8 @@ film=0; [ "$walk" -lt 24 ] || film=12   # a cycle once the gait has settled
 "$tools/ode-runner" "$shown_net" --duration "$walk" --context-init 0.2 --record "$out/net_walk.tsv" \
   --filmstrip "$out/figures/net_film.dat" --film-from "$film" 2> /dev/null
 "$here/lib/figures.sh" "$out" "$film" "$best_run"
-"$here/viewer/make-viewer.sh" "$out/teacher_walk.tsv" "$out/walk_teacher.html"
-"$here/viewer/make-viewer.sh" "$out/net_walk.tsv" "$out/walk_net.html"
+"$here/viewer/make-viewer.sh" "$out/teacher_walk.tsv" "$out/walk_teacher.html" "$build"
+"$here/viewer/make-viewer.sh" "$out/net_walk.tsv" "$out/walk_net.html" "$build"
 
 log "7. robustness ($robust_trials trials of $robust_walk s per column)"
 selected_nets="" noise_nets=""

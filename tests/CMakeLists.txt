@@ -77,7 +77,7 @@ endforeach()
 # pipeline: samples/paper.sh --reduced end to end, and its pictures.
 add_suite(pipeline pipeline WHOLE TOOLS ode-teacher elman-net elman-train elman-test ode-runner elman-export
           survival-table tsv-select sweep-merge)
-add_suite(viewer sim WHOLE TOOLS ode-runner)
+add_suite(viewer sim WHOLE TOOLS ode-runner tsv-select)
 # pipeline: samples/beyond.sh --reduced end to end (issue 13's experiment).
 add_suite(beyond pipeline WHOLE LIBS snns_formats TOOLS ode-teacher elman-net elman-train ode-runner snns-fmt survival-table
           sweep-merge)

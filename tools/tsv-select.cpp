@@ -23,7 +23,8 @@ const char* const kDetails =
     "the smallest number in NAME (the first of equals; empty cells left out);\n"
     "--stats A,B replaces the rows by one: n, df (n - 1), then for each column\n"
     "A_mean, A_sd (sample SD), A_ci_lo, A_ci_hi (the 95 % Student-t interval of\n"
-    "the mean); --columns A,B keeps those columns in that order.\n"
+    "the mean); --columns A,B keeps those columns in that order; then --numbers\n"
+    "and --increasing NAME check what is left.\n"
     "Output: TSV with its header (--no-header: without), or each row through\n"
     "--format FMT: %s takes the next cell as text, %d %i %f %e %g (flags, width,\n"
     "precision as printf) as a number, \\t is a tab; a line per row.\n"
@@ -43,6 +44,8 @@ void run(const po::variables_map& vm) {
     if (vm.count("min")) table = stats::smallest(table, vm["min"].as<std::string>());
     if (vm.count("stats")) table = stats::summary(table, stats::parse_list(vm["stats"].as<std::string>()));
     if (vm.count("columns")) table = stats::columns(table, stats::parse_list(vm["columns"].as<std::string>()));
+    if (vm.count("numbers")) stats::check_numbers(table);
+    if (vm.count("increasing")) stats::check_increasing(table, vm["increasing"].as<std::string>());
     std::string out;
     if (vm.count("format")) {
       out = stats::format_rows(table, vm["format"].as<std::string>());
@@ -71,6 +74,8 @@ int main(int argc, char** argv) {
       ("stats", po::value<std::string>()->value_name("LIST"), "one row: n, df and each column's mean, SD and 95 % t interval")
       ("columns", po::value<std::string>()->value_name("LIST"), "the columns printed, in this order")
       ("format", po::value<std::string>()->value_name("FMT"), "print each row through FMT (printf-like)")
+      ("numbers", "refuse a table (of the columns kept) with a cell that is not a number")
+      ("increasing", po::value<std::string>()->value_name("NAME"), "refuse a table whose column NAME does not increase")
       ("no-header", "TSV without its header row")
       ("file", po::value<std::string>()->default_value("-")->value_name("FILE"), "the TSV table");
   po::positional_options_description positional;

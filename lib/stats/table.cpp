@@ -75,6 +75,22 @@ double number(const Table& table, std::size_t r, std::size_t c) {
   return value;
 }
 
+}  // namespace
+
+void check_numbers(const Table& table) {
+  for (std::size_t r = 0; r < table.rows(); ++r)
+    for (std::size_t c = 0; c < table.header().size(); ++c) number(table, r, c);
+}
+
+void check_increasing(const Table& table, const std::string& column) {
+  const std::size_t c = table.column(column);
+  for (std::size_t r = 1; r < table.rows(); ++r)
+    if (!(number(table, r, c) > number(table, r - 1, c)))
+      throw TableError(table.file(), table.line(r), column + " does not increase", table.cell(r, c));
+}
+
+namespace {
+
 // A table of some of `table`'s rows, each keeping its line.
 Table rows_of(const Table& table, const std::vector<std::size_t>& kept) {
   std::vector<std::vector<std::string>> rows;

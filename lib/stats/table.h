@@ -68,6 +68,12 @@ Table columns(const Table& table, const std::vector<std::string>& names);
 // for no rows.
 Table summary(const Table& table, const std::vector<std::string>& names, double confidence = 0.95);
 
+// Throws TableError for the first cell that is not a finite number.
+void check_numbers(const Table& table);
+// Throws TableError for the first row whose `column` is not larger than the
+// row's before it (a time column, for example).
+void check_increasing(const Table& table, const std::string& column);
+
 // "a\tb\tc" -> {"a", "b", "c"} (also for any other separator).
 std::vector<std::string> split(const std::string& text, char separator);
 

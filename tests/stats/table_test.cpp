@@ -82,6 +82,28 @@ TEST(Table, WhereSmallestAndColumnsKeepTheRowsLines) {
 
 // Mean, sample SD and the Student-t interval, against values worked out by
 // hand: 1, 2, 3, 4, 5 have mean 3, SD sqrt(2.5), t(0.975, 4) = 2.776445105.
+// What make-viewer.sh relies on: every cell a number, time increasing, each
+// refusal at the row's own line.
+TEST(Table, NumbersAndIncreasingColumnChecked) {
+  const Table good("t\tx\n0\t1.5\n0.5\t-2e3\n", "walk.tsv");
+  EXPECT_NO_THROW(stats::check_numbers(good));
+  EXPECT_NO_THROW(stats::check_increasing(good, "t"));
+  try {
+    stats::check_numbers(Table("t\tx\n0\t1\n1\tnan\n", "walk.tsv"));
+    FAIL() << "a cell that is not a number was accepted";
+  } catch (const TableError& e) {
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.message(), "x is not a number");
+  }
+  try {
+    stats::check_increasing(Table("t\tx\n0\t1\n1\t1\n1\t2\n", "walk.tsv"), "t");
+    FAIL() << "a time that repeats was accepted";
+  } catch (const TableError& e) {
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_EQ(e.message(), "t does not increase");
+  }
+}
+
 TEST(Summary, MeanSampleSdAndStudentInterval) {
   const stats::Summary s = stats::summarise({1, 2, 3, 4, 5});
   EXPECT_EQ(s.n, 5);

@@ -19,6 +19,8 @@ using test_support::read_file;
 using test_support::run;
 
 const std::string script = std::string(SOURCE_DIR) + "/samples/viewer/make-viewer.sh";
+// The build folder whose tsv-select the script reads the walk with.
+const std::string build_dir = std::string(TOOLS_DIR) + "/..";
 
 std::string shell_quoted(const std::string& text) { return "'" + text + "'"; }
 
@@ -74,7 +76,7 @@ class Viewer : public ::testing::Test {
     record_exit = rec.exit_code;
     record_err = rec.err;
     if (record_exit != 0) return;
-    const auto build = run(shell_quoted(script) + " " + shell_quoted(walk) + " " + shell_quoted(page));
+    const auto build = run(shell_quoted(script) + " " + shell_quoted(walk) + " " + shell_quoted(page) + " " + shell_quoted(build_dir));
     build_exit = build.exit_code;
     build_err = build.err;
     const auto which = run("command -v chromium || command -v chromium-browser");
@@ -196,18 +198,19 @@ TEST_F(Viewer, ScreenshotIsAPictureOfTheWindow) {
 TEST_F(Viewer, BadInputGivesOneLineAndNoPage) {
   const auto rows = table(read_file(walk));
   const std::string header = join(rows[0]);
-  std::vector<std::string> no_bumper = rows[0];
+  std::vector<std::string> no_bumper = rows[0], row_without = rows[1];
   no_bumper.pop_back();
+  row_without.pop_back();
   std::vector<std::string> text_cell = rows[2];
   text_cell[1 + 3 + 3] = "x";  // body_x
   const struct {
     std::string name, content, expected;
   } cases[] = {
-      {"empty.tsv", "", "empty.tsv:1: no header line"},
+      {"empty.tsv", "", "empty.tsv:1: empty file: no header"},
       {"header-only.tsv", header + "\n", "header-only.tsv:1: no trajectory rows"},
-      {"no-header.tsv", join(rows[1]) + "\n", "no-header.tsv:1: no header line with t_s"},
-      {"missing-column.tsv", join(no_bumper) + "\n" + join(rows[1]) + "\n",
-       "missing-column.tsv:1: missing column \"bumper_RR\""},
+      {"no-header.tsv", join(rows[1]) + "\n", "no-header.tsv:1: no column \"t_s\" in the header"},
+      {"missing-column.tsv", join(no_bumper) + "\n" + join(row_without) + "\n",
+       "missing-column.tsv:1: no column \"bumper_RR\" in the header"},
       {"short-row.tsv", header + "\n" + join(rows[1]) + "\n" + join(std::vector<std::string>(rows[2].begin(), rows[2].begin() + 10)) + "\n",
        "short-row.tsv:3: 10 fields where the header has"},
       {"text.tsv", header + "\n" + join(rows[1]) + "\n" + join(text_cell) + "\n",
@@ -220,14 +223,16 @@ TEST_F(Viewer, BadInputGivesOneLineAndNoPage) {
     const std::string folder = test_support::temp_dir();
     const std::string input = folder + "/" + c.name;
     test_support::write_file(input, c.content);
-    const auto r = run(shell_quoted(script) + " " + shell_quoted(input) + " " + shell_quoted(folder + "/out.html"));
+    const auto r = run(shell_quoted(script) + " " + shell_quoted(input) + " " + shell_quoted(folder + "/out.html") + " " +
+                         shell_quoted(build_dir));
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_EQ(r.err.rfind(input.substr(0, input.size() - c.name.size()) + c.expected, 0), 0u) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_EQ(run("ls -A " + shell_quoted(folder)).out, c.name + "\n");
     run("rm -rf " + shell_quoted(folder));
   }
-  const auto missing = run(shell_quoted(script) + " " + shell_quoted(dir + "/absent.tsv") + " " + shell_quoted(dir + "/absent.html"));
+  const auto missing = run(shell_quoted(script) + " " + shell_quoted(dir + "/absent.tsv") + " " +
+                             shell_quoted(dir + "/absent.html") + " " + shell_quoted(build_dir));
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_EQ(missing.err, dir + "/absent.tsv: cannot open (no such file)\n");
   EXPECT_EQ(run("test -e " + shell_quoted(dir + "/absent.html")).exit_code, 1);
