@@ -88,12 +88,20 @@ NETS_AVX512 __m256 logistic_from_exp(__m256 e) {
   return _mm512_cvtpd_ps(_mm512_div_pd(one, _mm512_add_pd(one, _mm512_cvtps_pd(e))));
 }
 
-__attribute__((target("avx512f,avx512dq,avx512vl"))) void logistic_avx512(const float* net, const float* bias, float* act,
-                                                                  int n) {
+// One bias per unit (Bias = const float*) or one for all (Bias = float).
+NETS_AVX512 __m512 bias_lanes(const float* bias, int begin, __mmask16 lanes) {
+  return _mm512_maskz_loadu_ps(lanes, bias + begin);
+}
+NETS_AVX512 __m512 bias_lanes(float bias, int, __mmask16) { return _mm512_set1_ps(bias); }
+inline float bias_at(const float* bias, int i) { return bias[i]; }
+inline float bias_at(float bias, int) { return bias; }
+
+template <class Bias>
+NETS_AVX512 void logistic_avx512(const float* net, Bias bias, float* act, int n) {
   for (int begin = 0; begin < n; begin += 16) {
     const __mmask16 lanes = static_cast<__mmask16>(n - begin >= 16 ? 0xffff : (1u << (n - begin)) - 1);
     const __m512 s = _mm512_maskz_loadu_ps(lanes, net + begin);
-    const __m512 b = _mm512_maskz_loadu_ps(lanes, bias + begin);
+    const __m512 b = bias_lanes(bias, begin, lanes);
     const __m512 a = _mm512_sub_ps(_mm512_xor_ps(s, _mm512_set1_ps(-0.0f)), b);  // (-net) - bias
     __mmask8 ok_lo, ok_hi;
     const __m256 e_lo = exp8_float(_mm512_cvtps_pd(_mm512_castps512_ps256(a)), ok_lo);
@@ -103,9 +111,24 @@ __attribute__((target("avx512f,avx512dq,avx512vl"))) void logistic_avx512(const 
     _mm256_store_ps(out + 8, logistic_from_exp(e_hi));
     unsigned redo = ~(static_cast<unsigned>(ok_lo) | static_cast<unsigned>(ok_hi) << 8) & lanes;
     for (int i = 0; redo; ++i, redo >>= 1)
-      if (redo & 1) out[i] = logistic(net[begin + i], bias[begin + i]);
+      if (redo & 1) out[i] = logistic(net[begin + i], bias_at(bias, begin + i));
     _mm512_mask_storeu_ps(act + begin, lanes, _mm512_load_ps(out));
   }
+}
+
+__attribute__((target("avx512f,avx512dq,avx512vl"))) void logistic_units_avx512(const float* net, const float* bias,
+                                                                        float* act, int n) {
+  logistic_avx512(net, bias, act, n);
+}
+__attribute__((target("avx512f,avx512dq,avx512vl"))) void logistic_row_avx512(const float* net, float bias, float* act,
+                                                                      int n) {
+  logistic_avx512(net, bias, act, n);
+}
+
+bool cpu_avx512() {
+  static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+                          __builtin_cpu_supports("avx512vl");
+  return yes;
 }
 
 #undef NETS_AVX512
@@ -113,18 +136,29 @@ __attribute__((target("avx512f,avx512dq,avx512vl"))) void logistic_avx512(const 
 }  // namespace exact_logistic_detail
 
 void logistic_exact(const float* net, const float* bias, float* act, int n) {
-  static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-                           __builtin_cpu_supports("avx512vl");
-  if (avx512) exact_logistic_detail::logistic_avx512(net, bias, act, n);
+  if (exact_logistic_detail::cpu_avx512()) exact_logistic_detail::logistic_units_avx512(net, bias, act, n);
+  else logistic_exact_portable(net, bias, act, n);
+}
+
+void logistic_exact(const float* net, float bias, float* act, int n) {
+  if (exact_logistic_detail::cpu_avx512()) exact_logistic_detail::logistic_row_avx512(net, bias, act, n);
   else logistic_exact_portable(net, bias, act, n);
 }
 
 void logistic_exact_avx512(const float* net, const float* bias, float* act, int n) {
-  exact_logistic_detail::logistic_avx512(net, bias, act, n);
+  exact_logistic_detail::logistic_units_avx512(net, bias, act, n);
+}
+
+void logistic_exact_avx512(const float* net, float bias, float* act, int n) {
+  exact_logistic_detail::logistic_row_avx512(net, bias, act, n);
 }
 
 void logistic_exact_portable(const float* net, const float* bias, float* act, int n) {
   for (int i = 0; i < n; ++i) act[i] = logistic(net[i], bias[i]);
+}
+
+void logistic_exact_portable(const float* net, float bias, float* act, int n) {
+  for (int i = 0; i < n; ++i) act[i] = logistic(net[i], bias);
 }
 
 }  // namespace nets

@@ -12,8 +12,12 @@ namespace nets {
 // act[i] = logistic(net[i], bias[i]) for i < n (act may be net).
 // Uses AVX-512 where the CPU has it, else the scalar form.
 void logistic_exact(const float* net, const float* bias, float* act, int n);
+// act[i] = logistic(net[i], bias): one unit over many patterns.
+void logistic_exact(const float* net, float bias, float* act, int n);
 // The same at one width each, for testing (the first on AVX-512F/DQ/VL CPUs only).
 void logistic_exact_avx512(const float* net, const float* bias, float* act, int n);
+void logistic_exact_avx512(const float* net, float bias, float* act, int n);
 void logistic_exact_portable(const float* net, const float* bias, float* act, int n);
+void logistic_exact_portable(const float* net, float bias, float* act, int n);
 
 }  // namespace nets

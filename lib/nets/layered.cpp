@@ -9,62 +9,18 @@
 
 #include "lib/nets/exact_logistic.h"
 #include "lib/nets/exact_tanh.h"
-
-// Vectors of 16 floats as arguments of inline functions compiled for a
-// target without AVX-512: GCC notes the ABI, which nothing here exposes.
-#pragma GCC diagnostic ignored "-Wpsabi"
+#include "lib/nets/layered_batch.h"
+#include "lib/nets/vec16.h"
 
 namespace nets {
 namespace layered_detail {
 
-constexpr int kWidth = 16;  // floats per vector: one AVX-512 register
-typedef float V __attribute__((vector_size(kWidth * sizeof(float))));
-typedef int VMask __attribute__((vector_size(kWidth * sizeof(int))));
-
-inline int padded(int n) { return (n + kWidth - 1) / kWidth * kWidth; }
-
-#define NETS_INLINE __attribute__((always_inline)) inline
-
-// Unaligned access through the vector type itself (not memcpy, whose char
-// accesses could alias anything and make every field be read again).
-typedef float VUnaligned __attribute__((vector_size(kWidth * sizeof(float)), aligned(sizeof(float))));
-typedef int VMaskUnaligned __attribute__((vector_size(kWidth * sizeof(int)), aligned(sizeof(int))));
-NETS_INLINE V load(const float* p) { return *reinterpret_cast<const VUnaligned*>(p); }
-NETS_INLINE void store(float* p, V v) { *reinterpret_cast<VUnaligned*>(p) = v; }
-// The lanes whose float holds any bit set (the `active` masks).
-NETS_INLINE VMask load_mask(const float* p) {
-  VMask m;
-  std::memcpy(&m, p, sizeof m);  // (rare: only where an output learns nothing)
-  return m != 0;
-}
-
-// A float array on 64-byte boundaries (one vector), its length a multiple
-// of the vector width, padding zero.
-class Floats {
- public:
-  void assign(int n) {
-    size_ = padded(n);
-    data_.reset(new (std::align_val_t(64)) float[size_ > 0 ? size_ : 1]);
-    std::fill(data_.get(), data_.get() + size_, 0.0f);
-  }
-  float* data() { return data_.get(); }
-  const float* data() const { return data_.get(); }
-  float& operator[](int i) { return data_[i]; }
-  float operator[](int i) const { return data_[i]; }
-  void zero() { std::fill(data_.get(), data_.get() + size_, 0.0f); }
-
- private:
-  struct Free {
-    void operator()(float* p) const { ::operator delete[](p, std::align_val_t(64)); }
-  };
-  std::unique_ptr<float[], Free> data_;
-  int size_ = 0;
-};
+using namespace vec16;
 
 }  // namespace layered_detail
 
 struct LayeredNet::Layer {
-  using Floats = layered_detail::Floats;
+  using Floats = vec16::Floats;
   int n = 0, np = 0;  // units, padded to the vector width
   int m = 0, mp = 0;  // links per unit, padded
   bool dense = true;             // every unit reads the same sources (each once), in the same order
@@ -446,7 +402,6 @@ float gradient_portable(std::vector<Layer>& layers, const GradientArgs& a) {
 }
 
 #undef NETS_AVX512_TARGET
-#undef NETS_INLINE
 
 // The net's weights (and changes) into the layers' copies, padding zero.
 void load_layer(Layer& ly, const Network& net, const float* change, int units) {
@@ -593,8 +548,19 @@ std::unique_ptr<LayeredNet> LayeredNet::plan(const Network& net, std::string* wh
     if (ly.act_kind == Layer::Act::TanH) ly.tanh_in.assign(ly.n);
     plan->layers_.push_back(std::move(ly));
   }
+  if (std::all_of(plan->layers_.begin(), plan->layers_.end(), [](const Layer& ly) { return ly.dense; })) {
+    std::vector<PatternLanes::Shape> shapes;
+    for (size_t L = 0; L < plan->layers_.size(); ++L) {
+      const Layer& ly = plan->layers_[L];
+      shapes.push_back(PatternLanes::Shape{ly.units, ly.first_link, ly.perm, static_cast<int>(members[L].size()),
+                                           ly.act_func});
+    }
+    plan->lanes_ = std::make_unique<PatternLanes>(shapes, plan->avx512_);
+  }
   return plan;
 }
+
+void LayeredNet::use_unit_lanes() { lanes_.reset(); }
 
 size_t LayeredNet::gathered_row() const { return static_cast<size_t>(layers_[0].m) * layers_[0].np; }
 
@@ -658,6 +624,7 @@ float LayeredNet::online_cycle(Network& net, NetState& state, const PatternData&
 float LayeredNet::gradient(const Network& net, NetState& state, const PatternData& patterns,
                            const std::vector<int>& order, const GradientRule& rule, float* slope) {
   using namespace layered_detail;
+  if (lanes_) return lanes_->gradient(net, state, patterns, order, rule, slope);
   std::vector<Floats> slopes(layers_.size());
   for (size_t L = 0; L < layers_.size(); ++L) {
     Layer& ly = layers_[L];

@@ -37,6 +37,8 @@
 
 namespace nets {
 
+class PatternLanes;  // layered_batch.h
+
 // Std_Backpropagation's and BackpropMomentum's arithmetic (backprop.h's
 // options mapped once by their learning functions).
 struct OnlineRule {
@@ -79,8 +81,15 @@ class LayeredNet {
                      const OnlineRule& rule, float* change);
   // What ff_gradient gives, bit for bit: adds the cycle's slopes into
   // `slope` (bias u -> u, link l -> unit_count + l), returns the summed error.
+  // Nets whose layers are all dense take layered_batch.h's kernel (one lane
+  // per sub-pattern), the others one lane per unit.
   float gradient(const Network& net, NetState& state, const PatternData& patterns, const std::vector<int>& order,
                  const GradientRule& rule, float* slope);
+
+  // Whether gradient() takes the pattern-lane kernel; for testing the
+  // unit-lane one on the same nets, use_unit_lanes() turns it off.
+  bool pattern_lanes() const { return lanes_ != nullptr; }
+  void use_unit_lanes();
 
   struct Layer;
 
@@ -98,6 +107,7 @@ class LayeredNet {
   std::vector<OutFunc> out_func_;
   std::vector<std::uint8_t> special_;
   std::vector<Layer> layers_;  // hidden layers, then the outputs
+  std::unique_ptr<PatternLanes> lanes_;  // all layers dense: the batch kernel with a lane per sub-pattern
 };
 
 // Whether the CPU runs the AVX-512 build of the kernels (else the portable one).
