@@ -449,7 +449,13 @@ void PatternLanes::prepare_chunks(const PatternData& patterns, const std::vector
     chunks_.resize(1);
     return;
   }
-  if (cached_ && order == cached_order_ && patterns.input == cached_input_ && patterns.target == cached_target_) return;
+  // Bit for bit (-0 is not 0 here): the same values give the same chunks.
+  const auto same = [](const auto& a, const auto& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(a[0]) * a.size()) == 0;
+  };
+  if (cached_ && same(order, cached_order_) && same(patterns.input, cached_input_) &&
+      same(patterns.target, cached_target_))
+    return;
   chunks_.resize(static_cast<size_t>(count));
   for (int c = 0; c < count; ++c) fill_chunk(chunks_[c], patterns, order, c * kChunk);
   cached_ = true;

@@ -28,8 +28,9 @@ struct FfRpropOptions {
 
 class RpropFunction : public LearningFunction {
  public:
-  // Layered nets sum their slopes through layered.h (the same sums bit for
-  // bit); reference: always ff_gradient's loop (for tests).
+  // Layered nets sum their slopes through layered.h and the steps go 16
+  // parameters at a time (rprop_steps), the same values bit for bit;
+  // reference: always ff_gradient's loop and the scalar step (for tests).
   explicit RpropFunction(const FfRpropOptions& options, bool reference = false)
       : options_(options), reference_(reference) {}
   const char* name() const override { return "Rprop"; }
@@ -57,6 +58,13 @@ class RpropFunction : public LearningFunction {
   std::vector<float> slope_, step_, update_;
   std::vector<float> acc_;
 };
+
+// training.h's rprop_step on n parameters side by side (value[i], slope
+// g[i], step s[i], update value delta[i]), bit for bit the same, 16 at a
+// time; each value moves by its step unless `fixed`. portable: never the
+// AVX-512 build (for testing the other one).
+void rprop_steps(float* value, float* g, float* s, float* delta, int n, float lambda, float delta_max, bool fixed,
+                 bool portable = false);
 
 // make_learning_function's entry for "Rprop".
 std::unique_ptr<LearningFunction> make_rprop(const std::vector<float>& params);
