@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "lib/nets/ff_gradient.h"
 #include "lib/nets/training.h"
 
 namespace nets {
@@ -333,6 +334,12 @@ float ChunkedBackprop::train_cycle(Network& net, NetState& state, const PatternD
   bpd::check(name(), net, patterns, order);
   slope_.assign(static_cast<size_t>(net.parameter_count()), 0.0f);
   error_.assign(static_cast<size_t>(net.unit_count), 0.0f);
+  if (chunk_ == 0 && !reference_) {  // one step after the cycle: ff_gradient's sums (+delta * out)
+    const float sse = ff_gradient(layered_, false, net, state, patterns, order, FfGradientRule{dmax_, false, true},
+                                  slope_.data(), error_);
+    if (!order.empty()) step(net, static_cast<int>(order.size()));
+    return sse;
+  }
   float sse = 0.0f;
   int summed = 0;
   for (int p : order) {

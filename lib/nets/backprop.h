@@ -114,21 +114,26 @@ class ChunkedBackprop : public LearningFunction {
 
  protected:
   // chunk: sub-patterns per step; 0: one step at the end of the cycle.
-  ChunkedBackprop(const char* name, float eta, float dmax, int chunk)
-      : name_(name), eta_(eta), dmax_(dmax), chunk_(chunk) {}
+  // chunk 0 on layered nets: the slopes through layered.h (the same sums bit
+  // for bit) unless `reference`.
+  ChunkedBackprop(const char* name, float eta, float dmax, int chunk, bool reference = false)
+      : name_(name), eta_(eta), dmax_(dmax), chunk_(chunk), reference_(reference) {}
 
  private:
   void step(Network& net, int summed);
   const char* name_;
   float eta_, dmax_;
   int chunk_;
+  bool reference_;
+  std::unique_ptr<LayeredNet> layered_;
   std::vector<float> slope_;  // per parameter (bias u -> u, link l -> unit_count + l)
   std::vector<float> error_;
 };
 
 class BackpropBatch : public ChunkedBackprop {
  public:
-  explicit BackpropBatch(BackpropOptions options) : ChunkedBackprop("BackpropBatch", options.eta, options.dmax, 0) {}
+  explicit BackpropBatch(BackpropOptions options, bool reference = false)
+      : ChunkedBackprop("BackpropBatch", options.eta, options.dmax, 0, reference) {}
 };
 
 class BackpropChunk : public ChunkedBackprop {

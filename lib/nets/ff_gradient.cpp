@@ -102,6 +102,14 @@ float ff_gradient(const Network& net, NetState& state, const PatternData& patter
                    : ff_gradient_pass<false, false>(net, state, patterns, order, rule.dmax, slope, acc.data());
 }
 
+float ff_gradient(std::unique_ptr<LayeredNet>& plan, bool reference, const Network& net, NetState& state,
+                  const PatternData& patterns, const std::vector<int>& order, const FfGradientRule& rule,
+                  float* slope, std::vector<float>& acc) {
+  if (!reference && (!plan || !plan->fits(net))) plan = LayeredNet::plan(net);
+  if (reference || !plan) return ff_gradient(net, state, patterns, order, rule, slope, acc);
+  return plan->gradient(net, state, patterns, order, GradientRule{rule.dmax, rule.prime_offset, rule.plus}, slope);
+}
+
 float ff_test_error(const Network& net, NetState& state, const PatternData& patterns, const std::vector<int>& order,
                     float dmax) {
   float error = 0.0f;

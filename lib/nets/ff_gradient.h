@@ -9,8 +9,10 @@
 // Quickprop's derivative offset (deriv + 0.1, a double constant). Per
 // pattern the error e sums (target - out)^2 over the outputs from the last
 // to the first, and the cycle's error adds each pattern's e in order.
+#include <memory>
 #include <vector>
 
+#include "lib/nets/layered.h"
 #include "lib/nets/network.h"
 #include "lib/nets/pattern_data.h"
 
@@ -45,6 +47,12 @@ std::vector<float> ff_parameters(const char* function, const std::vector<float>&
 // by the call. Leaves `state` as the last forward pass set it.
 float ff_gradient(const Network& net, NetState& state, const PatternData& patterns, const std::vector<int>& order,
                   const FfGradientRule& rule, float* slope, std::vector<float>& acc);
+
+// The same through layered.h where the net is layered and not `reference`:
+// `plan` is made (again) when missing or made for another structure.
+float ff_gradient(std::unique_ptr<LayeredNet>& plan, bool reference, const Network& net, NetState& state,
+                  const PatternData& patterns, const std::vector<int>& order, const FfGradientRule& rule,
+                  float* slope, std::vector<float>& acc);
 
 // The test functions' error (TEST_rprop with dmax < 0; TEST_backprop and
 // TEST_backpropMomentum with their tolerance): forward passes only.

@@ -29,7 +29,7 @@ float QuickpropFunction::train_cycle(Network& net, NetState& state, const Patter
   FfGradientRule rule;
   rule.dmax = options_.dmax;
   rule.prime_offset = true;
-  const float error = ff_gradient(net, state, patterns, order, rule, slope_.data(), acc_);
+  const float error = ff_gradient(layered_, reference_, net, state, patterns, order, rule, slope_.data(), acc_);
   // The step is JE_Quickprop's (teacher forcing plays no part in it).
   const QuickpropOptions step{options_.eta, options_.mu, options_.decay, options_.dmax, 0.0f};
   const float shfac = static_cast<float>(static_cast<double>(options_.mu) / (1.0 + static_cast<double>(options_.mu)));

@@ -11,6 +11,7 @@
 #include <memory>
 #include <vector>
 
+#include "lib/nets/layered.h"
 #include "lib/nets/learning_function.h"
 
 namespace nets {
@@ -28,7 +29,10 @@ struct FfQuickpropOptions {
 
 class QuickpropFunction : public LearningFunction {
  public:
-  explicit QuickpropFunction(const FfQuickpropOptions& options) : options_(options) {}
+  // Layered nets sum their slopes through layered.h (the same sums bit for
+  // bit); reference: always ff_gradient's loop (for tests).
+  explicit QuickpropFunction(const FfQuickpropOptions& options, bool reference = false)
+      : options_(options), reference_(reference) {}
   const char* name() const override { return "Quickprop"; }
   float train_cycle(Network& net, NetState& state, const PatternData& patterns,
                     const std::vector<int>& order) override;
@@ -42,6 +46,8 @@ class QuickpropFunction : public LearningFunction {
 
  private:
   FfQuickpropOptions options_;
+  bool reference_;
+  std::unique_ptr<LayeredNet> layered_;
   // initializeQuickprop: on "network initialised" or "learning function
   // changed" (not on a topology change).
   bool needs_init_ = true;

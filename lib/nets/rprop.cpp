@@ -12,22 +12,28 @@ namespace rprop_detail {
 
 using namespace vec16;
 
+// Below this float, and only below it, a float is below the double 1e-6:
+// rprop_step's double comparison as a float one.
+inline float below_1e6() {
+  const float f = static_cast<float>(1e-6);
+  return static_cast<double>(f) < 1e-6 ? std::nextafter(f, 1.0f) : f;
+}
+
 // training.h's rprop_step on 16 parameters, every rounding the same: the
-// growth and shrink products in double, rounded to float once; the double
-// comparison with 1e-6 in double; the branches as selects of lanes (a lane
-// whose q is not a number goes where the scalar form's comparisons send it).
+// growth product in double, rounded to float once; the shrink product
+// float(double(d) * 0.5) is one rounding of d / 2, as d * 0.5f is; the
+// branches as selects of lanes (a lane whose q is not a number goes where
+// the scalar form's comparisons send it).
 NETS_INLINE void rprop_lanes(float* value, float* g, float* s, float* delta, float lambda, float delta_max,
-                             bool fixed) {
+                             float tiny, bool fixed) {
   const V w = load(value), sv = load(s), dv = load(delta);
   const V gv = load(g) + lambda * w;
   const V q = sv * gv;
   const VMask shrink = q > 0.0f, grow = q < 0.0f;
-  const VD wide = __builtin_convertvector(dv, VD);
-  V up = __builtin_convertvector(wide * 1.2, V);
+  V up = __builtin_convertvector(__builtin_convertvector(dv, VD) * 1.2, V);
   up = up > delta_max ? V{} + delta_max : up;  // (0 + delta_max is delta_max: it is never -0)
-  V down = __builtin_convertvector(wide * 0.5, V);
-  const VMask tiny = __builtin_convertvector(__builtin_convertvector(down, VD) < 1e-6, VMask);
-  down = tiny ? V{} + static_cast<float>(1e-6) : down;
+  V down = dv * 0.5f;
+  down = down < tiny ? V{} + static_cast<float>(1e-6) : down;
   const V same_sign = gv < 0.0f ? dv : (gv > 0.0f ? -dv : sv);  // q == 0: a zero slope repeats the step
   const V step = grow ? (gv < 0.0f ? up : -up) : (shrink ? V{} : same_sign);
   store(delta, grow ? up : (shrink ? down : dv));
@@ -36,11 +42,11 @@ NETS_INLINE void rprop_lanes(float* value, float* g, float* s, float* delta, flo
   if (!fixed) store(value, w + step);
 }
 
-template <bool Avx512>
 NETS_INLINE void rprop_run(float* value, float* g, float* s, float* delta, int n, float lambda, float delta_max,
                            bool fixed) {
+  const float tiny = below_1e6();
   int i = 0;
-  for (; i + kWidth <= n; i += kWidth) rprop_lanes(value + i, g + i, s + i, delta + i, lambda, delta_max, fixed);
+  for (; i + kWidth <= n; i += kWidth) rprop_lanes(value + i, g + i, s + i, delta + i, lambda, delta_max, tiny, fixed);
   for (; i < n; ++i) {
     const float step = rprop_step(value[i], g[i], s[i], delta[i], lambda, delta_max);
     if (!fixed) value[i] = value[i] + step;
@@ -50,10 +56,10 @@ NETS_INLINE void rprop_run(float* value, float* g, float* s, float* delta, int n
 __attribute__((target("avx512f,avx512dq,avx512vl,avx512bw"))) void rprop_avx512(float* value, float* g, float* s,
                                                                           float* delta, int n, float lambda,
                                                                           float delta_max, bool fixed) {
-  rprop_run<true>(value, g, s, delta, n, lambda, delta_max, fixed);
+  rprop_run(value, g, s, delta, n, lambda, delta_max, fixed);
 }
 void rprop_portable(float* value, float* g, float* s, float* delta, int n, float lambda, float delta_max, bool fixed) {
-  rprop_run<false>(value, g, s, delta, n, lambda, delta_max, fixed);
+  rprop_run(value, g, s, delta, n, lambda, delta_max, fixed);
 }
 
 }  // namespace rprop_detail
@@ -90,10 +96,8 @@ float RpropFunction::train_cycle(Network& net, NetState& state, const PatternDat
     std::fill(step_.begin(), step_.end(), 0.0f);
     std::fill(slope_.begin(), slope_.end(), 0.0f);
   }
-  if (!reference_ && (!layered_ || !layered_->fits(net))) layered_ = LayeredNet::plan(net);
-  const float error = layered_ && !reference_
-                          ? layered_->gradient(net, state, patterns, order, GradientRule{}, slope_.data())
-                          : ff_gradient(net, state, patterns, order, FfGradientRule{}, slope_.data(), acc_);
+  const float error =
+      ff_gradient(layered_, reference_, net, state, patterns, order, FfGradientRule{}, slope_.data(), acc_);
   // MODI_rprop: hidden units, then outputs; a special unit's state moves on
   // but its bias and weights stay.
   if (reference_) {

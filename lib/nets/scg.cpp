@@ -33,7 +33,7 @@ float ScgFunction::gradient(Network& net, NetState& state, const PatternData& pa
   FfGradientRule rule;
   rule.dmax = options_.dmax;
   rule.plus = true;
-  const float error = ff_gradient(net, state, patterns, order, rule, value_a_.data(), acc_);
+  const float error = ff_gradient(layered_, reference_, net, state, patterns, order, rule, value_a_.data(), acc_);
   for (size_t i = 0; i < index_.size(); ++i)
     gradient_[i] = static_cast<float>(-2.0 * static_cast<double>(value_a_[static_cast<size_t>(index_[i])]));
   return error;

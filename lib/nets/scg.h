@@ -17,6 +17,7 @@
 #include <memory>
 #include <vector>
 
+#include "lib/nets/layered.h"
 #include "lib/nets/learning_function.h"
 
 namespace nets {
@@ -35,7 +36,9 @@ struct ScgOptions {
 
 class ScgFunction : public LearningFunction {
  public:
-  explicit ScgFunction(const ScgOptions& options) : options_(options) {}
+  // Layered nets sum their gradient through layered.h (the same sums bit
+  // for bit); reference: always ff_gradient's loop (for tests).
+  explicit ScgFunction(const ScgOptions& options, bool reference = false) : options_(options), reference_(reference) {}
   const char* name() const override { return "SCG"; }
   // Once SCG has stopped (converged()), a call changes nothing and returns
   // the last error again; batchman's trainNet() then reports that SSE every
@@ -59,6 +62,8 @@ class ScgFunction : public LearningFunction {
   float gradient(Network& net, NetState& state, const PatternData& patterns, const std::vector<int>& order);
 
   ScgOptions options_;
+  bool reference_;
+  std::unique_ptr<LayeredNet> layered_;
   bool net_modified_ = true;  // as after loadNet; cleared by the first trainNet()
   bool init_flags_ = true;    // "network initialised" or "learning function changed"
   // LEARN_SCG's static state.
