@@ -245,8 +245,10 @@ NETS_INLINE void slope_blocks(const Layer& ly, const float* rows, float* link_sl
     for (int q = 0; q < G; ++q) {
       const int idx = b[q].j * kChunk + t;
       if (Tol && ly.active[idx] == 0.0f) continue;
-      const V term = ly.delta[idx] * load(row + b[q].i);
-      g[q] = Plus ? g[q] + term : g[q] - term;  // g - x is g + (-x): Rprop's and Quickprop's + (-delta) * out
+      // Rprop and Quickprop sum (-delta) * out: the same as - delta * out
+      // except for the sign of a not-a-number, which SNNS's order gives.
+      const float d = Plus ? ly.delta[idx] : -ly.delta[idx];
+      g[q] = g[q] + d * load(row + b[q].i);
     }
   }
   for (int q = 0; q < G; ++q) {
@@ -282,7 +284,7 @@ NETS_INLINE void add_slopes(const Layer& ly, const float* rows, float* slope, in
     const float* d = ly.delta.data() + j * kChunk;
     for (int t = 0; t < lanes; ++t) {
       if (Tol && ly.active[j * kChunk + t] == 0.0f) continue;
-      g = Plus ? g + d[t] : g - d[t];
+      g = g + (Plus ? d[t] : -d[t]);
     }
     slope[ly.units[j]] = g;
   }

@@ -16,9 +16,14 @@
 #include "lib/nets/backprop.h"
 #include "lib/nets/exact_logistic.h"
 #include "lib/nets/ff_gradient.h"
+#include "lib/nets/files.h"
 #include "lib/nets/layered.h"
+#include "lib/nets/quickprop.h"
 #include "lib/nets/random.h"
+#include "lib/nets/rprop.h"
+#include "lib/nets/scg.h"
 #include "nets/random_patterns.h"
+#include "support/test_support.h"
 
 namespace layered_test {
 
@@ -242,7 +247,12 @@ TEST(Layered, GradientMatchesFfGradient) {
                                               GradientRule{rule.dmax, rule.prime_offset, rule.plus}, fast.data());
           ASSERT_EQ(bits(e_plain), bits(e_fast));
         }
-        for (size_t i = 0; i < plain.size(); ++i) ASSERT_EQ(bits(plain[i]), bits(fast[i])) << "slope " << i;
+        // Which operand's not-a-number a product or sum passes on is the
+    // compiler's choice (it commutes them freely), so a not-a-number matches
+    // any other; every number, and the sign of every zero, must match.
+    for (size_t i = 0; i < plain.size(); ++i)
+      if (!(std::isnan(plain[i]) && std::isnan(fast[i])))
+        ASSERT_EQ(bits(plain[i]), bits(fast[i])) << "slope " << i << ", dmax " << rule.dmax;
         for (int u = 0; u < net.unit_count; ++u) ASSERT_EQ(bits(plain_state.out[u]), bits(fast_state.out[u]));
         ++seed;
       }
@@ -326,6 +336,17 @@ TEST(Layered, ExactLogisticMatchesLibm) {
   };
   logistic_exact_portable(net.data(), bias.data(), got.data(), n);
   check("portable");
+  // One bias for a whole row (a unit over many patterns).
+  for (float b : {0.0f, -0.0f, 0.37f}) {
+    for (int i = 0; i < n; ++i) want[i] = logistic(net[i], b);
+    logistic_exact_portable(net.data(), b, got.data(), n);
+    check("portable row");
+    if (layered_avx512()) {
+      logistic_exact_avx512(net.data(), b, got.data(), n);
+      check("avx512 row");
+    }
+  }
+  for (int i = 0; i < n; ++i) want[i] = logistic(net[i], bias[i]);
   if (layered_avx512()) {
     logistic_exact_avx512(net.data(), bias.data(), got.data(), n);
     check("avx512");
@@ -337,6 +358,215 @@ TEST(Layered, ExactLogisticMatchesLibm) {
       ASSERT_EQ(got[len], 7.0f);
     }
   }
+}
+
+// --- One lane per sub-pattern (layered_batch.h) ---------------------------
+
+// The batch rules as the four functions sum them.
+std::vector<FfGradientRule> batch_rules() {
+  return {FfGradientRule{},                   // Rprop
+          FfGradientRule{0.1f, true, false},  // Quickprop with a tolerance
+          FfGradientRule{0.0f, false, true},  // BackpropBatch
+          FfGradientRule{0.2f, false, true}}; // SCG with a tolerance
+}
+
+// Orders of several kinds: shuffled, the same again (the chunks' cache), a
+// subset with repeats, file order.
+std::vector<std::vector<int>> orders(int count, long seed) {
+  std::vector<std::vector<int>> list{shuffled(count, seed), shuffled(count, seed)};
+  std::vector<int> some;
+  Drand48 r(seed);
+  for (int i = 0; i < count / 2 + 1; ++i) some.push_back(static_cast<int>(r.drand48() * count));
+  list.push_back(some);
+  list.push_back(shuffled(count, seed + 1));
+  std::vector<int> file(static_cast<size_t>(count));
+  for (int i = 0; i < count; ++i) file[i] = i;
+  list.push_back(file);
+  return list;
+}
+
+TEST(PatternLanes, TakenForDenseNetsOnly) {
+  for (const Shape& shape : shapes()) {
+    std::unique_ptr<LayeredNet> plan = LayeredNet::plan(layered_net(shape, 1));
+    ASSERT_TRUE(plan);
+    EXPECT_EQ(plan->pattern_lanes(), shape.receptive == 0) << plan->summary();
+    plan->use_unit_lanes();
+    EXPECT_FALSE(plan->pattern_lanes());
+  }
+}
+
+// Slopes, errors and the last state against ff_gradient, over several calls
+// summing onto random earlier slopes; pattern counts of one chunk or
+// several, full or not; both builds; the unit-lane kernel beside it.
+TEST(PatternLanes, MatchFfGradient) {
+  long seed = 700;
+  for (bool portable : {true, false}) {
+    if (!portable && !layered_avx512()) continue;
+    for (const Shape& shape : shapes()) {
+      if (shape.receptive > 0) continue;
+      for (int count : {1, 17, 64, 65, 150})
+        for (const FfGradientRule& rule : batch_rules()) {
+          SCOPED_TRACE(std::string(portable ? "portable" : "avx512") + " seed " + std::to_string(seed) + " count " +
+                       std::to_string(count) + " dmax " + std::to_string(rule.dmax));
+          const Network net = layered_net(shape, seed);
+          PatternData patterns = nets_tests::random_patterns(count, shape.inputs, shape.outputs, seed + 3, 0.0f);
+          std::unique_ptr<LayeredNet> lanes = LayeredNet::plan(net, nullptr, portable);
+          std::unique_ptr<LayeredNet> units = LayeredNet::plan(net, nullptr, portable);
+          ASSERT_TRUE(lanes && lanes->pattern_lanes());
+          units->use_unit_lanes();
+          std::vector<float> plain(static_cast<size_t>(net.parameter_count()));
+          Drand48 r(seed);
+          for (float& g : plain) g = static_cast<float>(r.drand48() - 0.5);
+          std::vector<float> fast = plain, by_unit = plain, acc;
+          NetState plain_state = zero_state(net), fast_state = zero_state(net), unit_state = zero_state(net);
+          const GradientRule g{rule.dmax, rule.prime_offset, rule.plus};
+          int call = 0;
+          for (const std::vector<int>& order : orders(count, seed)) {
+            // A value changed in place (to -0 where it was 0): the cached chunks must not be used.
+            if (call++ == 2) patterns.input[0] = patterns.input[0] == 0.0f ? -0.0f : patterns.input[0] * 0.5f;
+            const float e_plain = ff_gradient(net, plain_state, patterns, order, rule, plain.data(), acc);
+            const float e_fast = lanes->gradient(net, fast_state, patterns, order, g, fast.data());
+            const float e_unit = units->gradient(net, unit_state, patterns, order, g, by_unit.data());
+            ASSERT_EQ(bits(e_plain), bits(e_fast)) << "call " << call;
+            ASSERT_EQ(bits(e_plain), bits(e_unit)) << "call " << call;
+            for (size_t i = 0; i < plain.size(); ++i) {
+              ASSERT_EQ(bits(plain[i]), bits(fast[i])) << "slope " << i << ", call " << call;
+              ASSERT_EQ(bits(plain[i]), bits(by_unit[i])) << "slope " << i << ", call " << call;
+            }
+            for (int u = 0; u < net.unit_count; ++u) {
+              ASSERT_EQ(bits(plain_state.act[u]), bits(fast_state.act[u])) << "unit " << u;
+              ASSERT_EQ(bits(plain_state.out[u]), bits(fast_state.out[u])) << "unit " << u;
+            }
+          }
+          ++seed;
+        }
+    }
+  }
+}
+
+// An output error of exactly 0 (targets equal to the outputs' 0.5 when every
+// weight and bias is 0), negative zeros in the slopes, a not-a-number input
+// (its pattern's slopes and error not numbers, the others' numbers).
+TEST(PatternLanes, ZerosAndNotNumbers) {
+  Shape shape;
+  Network net = layered_net(shape, 3);
+  std::fill(net.weight.begin(), net.weight.end(), 0.0f);
+  std::fill(net.bias.begin(), net.bias.end(), 0.0f);
+  PatternData patterns = nets_tests::random_patterns(20, shape.inputs, shape.outputs, 4, 0.0f);
+  for (int p = 0; p < 10; ++p)
+    for (int k = 0; k < shape.outputs; ++k) patterns.target[p * shape.outputs + k] = 0.5f;
+  patterns.input[15 * shape.inputs + 2] = std::numeric_limits<float>::quiet_NaN();
+  for (const FfGradientRule& rule : batch_rules()) {
+    std::vector<float> plain(static_cast<size_t>(net.parameter_count()), -0.0f), fast = plain, acc;
+    NetState plain_state = zero_state(net), fast_state = zero_state(net);
+    std::unique_ptr<LayeredNet> plan = LayeredNet::plan(net);
+    const std::vector<int> order = shuffled(patterns.count, 5);
+    const float e_plain = ff_gradient(net, plain_state, patterns, order, rule, plain.data(), acc);
+    const float e_fast = plan->gradient(net, fast_state, patterns, order, GradientRule{rule.dmax, rule.prime_offset, rule.plus},
+                                        fast.data());
+    ASSERT_EQ(bits(e_plain), bits(e_fast));
+    // Which operand's not-a-number a product or sum passes on is the
+    // compiler's choice (it commutes them freely), so a not-a-number matches
+    // any other; every number, and the sign of every zero, must match.
+    for (size_t i = 0; i < plain.size(); ++i)
+      if (!(std::isnan(plain[i]) && std::isnan(fast[i])))
+        ASSERT_EQ(bits(plain[i]), bits(fast[i])) << "slope " << i << ", dmax " << rule.dmax;
+  }
+}
+
+// rprop_steps against rprop_step, element by element: every branch, the
+// clamps, zero slopes and steps, not-numbers, fixed parameters; lengths
+// with and without a scalar tail.
+TEST(RpropSteps, MatchRpropStep) {
+  Drand48 r(11);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const int n = 16 * 7 + 5;
+  std::vector<float> value(n), g(n), s(n), delta(n);
+  const float picks[] = {0.0f, -0.0f, 1.0f, -1.0f, 1e-7f, -3e-3f, nan};
+  for (int i = 0; i < n; ++i) {
+    value[i] = static_cast<float>(r.drand48() * 4 - 2);
+    g[i] = r.drand48() < 0.3 ? picks[static_cast<int>(r.drand48() * 7)] : static_cast<float>(r.drand48() - 0.5);
+    s[i] = r.drand48() < 0.3 ? picks[static_cast<int>(r.drand48() * 6)] : static_cast<float>(r.drand48() - 0.5);
+    const double d = r.drand48();
+    delta[i] = d < 0.2 ? static_cast<float>(1e-6) : d < 0.3 ? 1.9e-6f : d < 0.4 ? 49.9f : d < 0.5 ? 2.1e-6f
+                                                                                  : static_cast<float>(r.drand48());
+  }
+  for (bool portable : {true, false}) {
+    if (!portable && !layered_avx512()) continue;
+    for (float lambda : {0.0f, 1e-4f})
+      for (bool fixed : {false, true})
+        for (int len : {n, 16, 5}) {
+          std::vector<float> v1 = value, g1 = g, s1 = s, d1 = delta;
+          std::vector<float> v2 = value, g2 = g, s2 = s, d2 = delta;
+          for (int i = 0; i < len; ++i) {
+            const float step = rprop_step(v1[i], g1[i], s1[i], d1[i], lambda, 50.0f);
+            if (!fixed) v1[i] = v1[i] + step;
+          }
+          rprop_steps(v2.data(), g2.data(), s2.data(), d2.data(), len, lambda, 50.0f, fixed, portable);
+          for (int i = 0; i < n; ++i) {
+            ASSERT_EQ(bits(v1[i]), bits(v2[i])) << "value " << i;
+            ASSERT_EQ(bits(g1[i]), bits(g2[i])) << "slope " << i;
+            ASSERT_EQ(bits(s1[i]), bits(s2[i])) << "step " << i;
+            ASSERT_EQ(bits(d1[i]), bits(d2[i])) << "update value " << i;
+          }
+        }
+  }
+}
+
+// The four batch functions with their fast paths against their plain loops
+// (reference), several cycles over shuffled orders, everything compared.
+template <class Function, class Options>
+void compare_batch(const Network& start, const PatternData& patterns, const Options& options, long seed,
+                   int cycles) {
+  Network fast_net = start, plain_net = start;
+  NetState fast_state = zero_state(start), plain_state = zero_state(start);
+  Function plain(options, true), fast(options);
+  for (int c = 0; c < cycles; ++c) {
+    const std::vector<int> order = shuffled(patterns.count, seed + c);
+    const float e_plain = plain.train_cycle(plain_net, plain_state, patterns, order);
+    const float e_fast = fast.train_cycle(fast_net, fast_state, patterns, order);
+    ASSERT_EQ(bits(e_plain), bits(e_fast)) << "SSE, cycle " << c;
+    expect_same(plain_net, plain_state, fast_net, fast_state, "cycle " + std::to_string(c));
+    if (::testing::Test::HasFatalFailure()) return;
+  }
+}
+
+TEST(PatternLanes, BatchFunctionsMatchTheirPlainLoops) {
+  long seed = 900;
+  for (const Shape& shape : shapes()) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const Network net = layered_net(shape, seed);
+    const PatternData patterns = nets_tests::random_patterns(70, shape.inputs, shape.outputs, seed + 1, 0.0f);
+    compare_batch<RpropFunction>(net, patterns, FfRpropOptions{0.1f, 50.0f, 4.0f}, seed, 8);
+    compare_batch<RpropFunction>(net, patterns, FfRpropOptions{0.05f, 0.2f, 0.0f}, seed, 8);
+    compare_batch<QuickpropFunction>(net, patterns, FfQuickpropOptions{0.2f, 1.75f, 1e-4f, 0.05f}, seed, 8);
+    compare_batch<ScgFunction>(net, patterns, ScgOptions{0.0f, 0.1f, 0.0f, 0.0f}, seed, 8);
+    compare_batch<BackpropBatch>(net, patterns, BackpropOptions{0.5f, 0.05f}, seed, 8);
+    if (HasFatalFailure()) return;
+    ++seed;
+  }
+}
+
+// letters (TIMINGS.md's Rprop program): the fast path and the plain loop
+// over 300 cycles in file order, as snns-train runs it.
+TEST(PatternLanes, LettersRpropMatchesThePlainLoop) {
+  REQUIRE_SHARED();
+  const LoadedNet loaded = load_net(test_support::read_file(test_support::shared_path("snns-corpus/letters_untrained.net")),
+                                    "letters_untrained.net");
+  const PatternData patterns =
+      load_patterns(test_support::read_file(test_support::shared_path("snns-corpus/letters.pat")), "letters.pat");
+  ASSERT_TRUE(LayeredNet::plan(loaded.net)->pattern_lanes());
+  Network fast_net = loaded.net, plain_net = loaded.net;
+  NetState fast_state = loaded.net.loaded_state(), plain_state = fast_state;
+  RpropFunction plain(FfRpropOptions{0.1f, 50.0f, 4.0f}, true), fast(FfRpropOptions{0.1f, 50.0f, 4.0f});
+  std::vector<int> order(static_cast<size_t>(patterns.count));
+  for (int i = 0; i < patterns.count; ++i) order[i] = i;
+  for (int c = 0; c < 300; ++c) {
+    ASSERT_EQ(bits(plain.train_cycle(plain_net, plain_state, patterns, order)),
+              bits(fast.train_cycle(fast_net, fast_state, patterns, order)))
+        << "cycle " << c;
+  }
+  expect_same(plain_net, plain_state, fast_net, fast_state, "letters");
 }
 
 }  // namespace layered_test
