@@ -93,7 +93,7 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay.cmake)
 find_program(VALGRIND valgrind)
 if(VALGRIND AND TARGET nets_tests)
   add_test(NAME nets_without_avx512
-           COMMAND ${VALGRIND} --tool=none -q $<TARGET_FILE:nets_tests> --gtest_filter=Recurrence*:BatchEngine*:Reference*)
+           COMMAND ${VALGRIND} --tool=none -q $<TARGET_FILE:nets_tests> --gtest_filter=Recurrence*:BatchEngine*:Reference*:PatternLanes*:RpropSteps*)
   add_test(NAME nets_interop_without_avx512
            COMMAND ${VALGRIND} --tool=none -q --trace-children=yes $<TARGET_FILE:nets_interop_tests>
                    --gtest_filter=*GoldenTrain*)

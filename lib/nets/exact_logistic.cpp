@@ -15,19 +15,21 @@
 namespace nets {
 namespace exact_logistic_detail {
 
-// exp(x) = 2^m * 2^(j/64) * exp(r), x = (64 m + j) ln2/64 + r, |r| <= ln2/128.
-constexpr int kSteps = 64;
+// exp(x) = 2^m * 2^(j/16) * exp(r), x = (16 m + j) ln2/16 + r, |r| <= ln2/32.
+// Sixteen table entries fit two vectors: a permutation looks them up (a
+// gather costs more).
+constexpr int kSteps = 16;
 constexpr double kRound = 6755399441055744.0;  // 1.5 * 2^52: adding it rounds to an integer
-constexpr double kInvStep = 92.332482616893656;  // 64 / ln 2 (only picks the step)
-// ln2/64 in two parts (Cody and Waite): the high part has 32 significant
+constexpr double kInvStep = 23.083120654223414;  // 16 / ln 2 (only picks the step)
+// ln2/16 in two parts (Cody and Waite): the high part has 32 significant
 // bits, so n * kStepHi is exact for |n| < 2^21; the low part is the rest,
 // from the long double ln 2.
 constexpr long double kLn2 = 0.693147180559945309417232121458176568L;
-constexpr double kStepHi = 2977044471.0 / 274877906944.0;  // floor(ln2/64 * 2^38) / 2^38, exact
-constexpr double kStepLo = static_cast<double>(kLn2 / 64 - kStepHi);
-// Taylor coefficients of exp(r); for |r| <= ln2/128 the first omitted term
-// (r^7/7!) is under 1e-19.
-constexpr double kC2 = 1.0 / 2, kC3 = 1.0 / 6, kC4 = 1.0 / 24, kC5 = 1.0 / 120, kC6 = 1.0 / 720;
+constexpr double kStepHi = 2977044471.0 / 68719476736.0;  // floor(ln2/16 * 2^36) / 2^36, exact
+constexpr double kStepLo = static_cast<double>(kLn2 / 16 - kStepHi);
+// Taylor coefficients of exp(r); for |r| <= ln2/32 the first omitted term
+// (r^8/8!) is under 2e-18.
+constexpr double kC2 = 1.0 / 2, kC3 = 1.0 / 6, kC4 = 1.0 / 24, kC5 = 1.0 / 120, kC6 = 1.0 / 720, kC7 = 1.0 / 5040;
 // The table is within 1 ulp, the series and its Horner steps about 4: some
 // 5e-16 relative in all; the margin is 200 times that.
 constexpr double kMargin = 1e-13;
@@ -51,7 +53,8 @@ NETS_AVX512 __m512d exp8(__m512d x) {
   const __m512i ni = _mm512_sub_epi64(_mm512_castpd_si512(shifted), _mm512_castpd_si512(magic));
   const __m512d r = _mm512_sub_pd(_mm512_sub_pd(x, _mm512_mul_pd(n, _mm512_set1_pd(kStepHi))),
                                   _mm512_mul_pd(n, _mm512_set1_pd(kStepLo)));
-  __m512d p = _mm512_set1_pd(kC6);
+  __m512d p = _mm512_set1_pd(kC7);
+  p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(kC6));
   p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(kC5));
   p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(kC4));
   p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(kC3));
@@ -59,9 +62,9 @@ NETS_AVX512 __m512d exp8(__m512d x) {
   p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(1.0));
   p = _mm512_add_pd(_mm512_mul_pd(p, r), _mm512_set1_pd(1.0));
   const __m512i j = _mm512_and_si512(ni, _mm512_set1_epi64(kSteps - 1));
-  const __m512i m = _mm512_srai_epi64(ni, 6);  // floor(n / 64)
+  const __m512i m = _mm512_srai_epi64(ni, 4);  // floor(n / 16)
   const __m512d scale = _mm512_castsi512_pd(_mm512_slli_epi64(_mm512_add_epi64(m, _mm512_set1_epi64(1023)), 52));
-  const __m512d t = _mm512_i64gather_pd(j, powers().data(), 8);
+  const __m512d t = _mm512_permutex2var_pd(_mm512_loadu_pd(powers().data()), j, _mm512_loadu_pd(powers().data() + 8));
   return _mm512_mul_pd(_mm512_mul_pd(t, p), scale);  // the scale is a power of two: exact
 }
 

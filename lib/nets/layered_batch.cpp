@@ -271,6 +271,29 @@ NETS_INLINE void slope_rest(const Layer& ly, const float* rows, float* link_slop
   }
 }
 
+// The bias slopes of units j0 .. j0 + G - 1, each a chain over the lanes
+// in order, G chains at once.
+template <int G, bool Plus, bool Tol>
+NETS_INLINE void bias_slopes(const Layer& ly, float* slope, int j0, int lanes) {
+  float g[G];
+  for (int q = 0; q < G; ++q) g[q] = slope[ly.units[j0 + q]];
+  for (int t = 0; t < lanes; ++t)
+    for (int q = 0; q < G; ++q) {
+      const int idx = (j0 + q) * kChunk + t;
+      if (Tol && ly.active[idx] == 0.0f) continue;
+      g[q] = g[q] + (Plus ? ly.delta[idx] : -ly.delta[idx]);
+    }
+  for (int q = 0; q < G; ++q) slope[ly.units[j0 + q]] = g[q];
+}
+
+template <int G, bool Plus, bool Tol>
+NETS_INLINE void bias_rest(const Layer& ly, float* slope, int j0, int lanes, int rest) {
+  if constexpr (G > 0) {
+    if (rest == G) bias_slopes<G, Plus, Tol>(ly, slope, j0, lanes);
+    else bias_rest<G - 1, Plus, Tol>(ly, slope, j0, lanes, rest);
+  }
+}
+
 template <bool Plus, bool Tol>
 NETS_INLINE void add_slopes(const Layer& ly, const float* rows, float* slope, int unit_count, int lanes) {
   constexpr int G = 8;
@@ -279,15 +302,9 @@ NETS_INLINE void add_slopes(const Layer& ly, const float* rows, float* slope, in
   int q = 0;
   for (; q + G <= count; q += G) slope_blocks<G, Plus, Tol>(ly, rows, link_slope, ly.blocks.data() + q, lanes);
   slope_rest<G - 1, Plus, Tol>(ly, rows, link_slope, ly.blocks.data() + q, lanes, count - q);
-  for (int j = 0; j < ly.n; ++j) {
-    float g = slope[ly.units[j]];
-    const float* d = ly.delta.data() + j * kChunk;
-    for (int t = 0; t < lanes; ++t) {
-      if (Tol && ly.active[j * kChunk + t] == 0.0f) continue;
-      g = g + (Plus ? d[t] : -d[t]);
-    }
-    slope[ly.units[j]] = g;
-  }
+  int j = 0;
+  for (; j + G <= ly.n; j += G) bias_slopes<G, Plus, Tol>(ly, slope, j, lanes);
+  bias_rest<G - 1, Plus, Tol>(ly, slope, j, lanes, ly.n - j);
 }
 
 // Lane t's sources of ly in link order, from the layer before.
