@@ -25,16 +25,6 @@ using test_support::read_file;
 using test_support::shared_path;
 using test_support::without_timestamps;
 
-std::map<std::string, std::string> read_case(const std::string& dir) {
-  std::map<std::string, std::string> kv;
-  std::istringstream in(read_file(dir + "/case.txt"));
-  for (std::string line; std::getline(in, line);) {
-    const size_t eq = line.find('=');
-    if (eq != std::string::npos) kv[line.substr(0, eq)] = line.substr(eq + 1);
-  }
-  return kv;
-}
-
 std::vector<float> numbers(std::string list) {
   for (char& c : list)
     if (c == ',') c = ' ';
@@ -109,7 +99,7 @@ std::string errors_row(const std::string& first, float sse, const PatternData& p
 // saved net and the result files.
 void run_case(const std::string& name) {
   const std::string dir = shared_path("golden/train-ff/" + name);
-  auto kv = read_case(dir);
+  auto kv = test_support::read_case(dir);
   LoadedNet loaded = load_net(read_file(dir + "/start.net"), "start.net");
   PatternData patterns = load_patterns(read_file(dir + "/" + kv["train"]), kv["train"]);
   auto lf = make(kv["learn_func"], numbers(kv["learn_params"]));

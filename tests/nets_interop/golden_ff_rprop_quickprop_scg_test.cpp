@@ -27,16 +27,6 @@ using test_support::read_file;
 using test_support::shared_path;
 using test_support::without_timestamps;
 
-std::map<std::string, std::string> ffrq_case(const std::string& dir) {
-  std::map<std::string, std::string> kv;
-  std::istringstream in(read_file(dir + "/case.txt"));
-  for (std::string line; std::getline(in, line);) {
-    const size_t eq = line.find('=');
-    if (eq != std::string::npos) kv[line.substr(0, eq)] = line.substr(eq + 1);
-  }
-  return kv;
-}
-
 std::vector<std::vector<std::string>> ffrq_rows(const std::string& text) {
   std::vector<std::vector<std::string>> rows;
   std::istringstream in(text);
@@ -86,7 +76,7 @@ class GoldenFfRq : public ::testing::TestWithParam<std::string> {};
 TEST_P(GoldenFfRq, LibraryReproducesSnns) {
   REQUIRE_SHARED();
   const std::string dir = shared_path("golden/train-ff/" + GetParam());
-  auto kv = ffrq_case(dir);
+  auto kv = test_support::read_case(dir);
   LoadedNet loaded = load_net(read_file(dir + "/start.net"), "start.net");
   const PatternData train = load_patterns(read_file(dir + "/train.pat"), "train.pat");
   auto fn = ffrq_function(kv["learn_func"], ffrq_params(kv["learn_params"]));

@@ -18,17 +18,6 @@ using test_support::shared_path;
 using test_support::tool_path;
 using test_support::without_timestamps;
 
-std::map<std::string, std::string> read_case(const std::string& dir) {
-  std::map<std::string, std::string> kv;
-  std::istringstream in(read_file(dir + "/case.txt"));
-  std::string line;
-  while (std::getline(in, line)) {
-    size_t eq = line.find('=');
-    if (eq != std::string::npos) kv[line.substr(0, eq)] = line.substr(eq + 1);
-  }
-  return kv;
-}
-
 std::string spaces(std::string list) {
   for (char& c : list)
     if (c == ',') c = ' ';
@@ -62,7 +51,7 @@ std::string g(const std::string& text) {
 // Elman cases, which must keep working under that name, snns-train for the
 // others) and compares every printed error, saved net and result file.
 void check_training_case(const std::string& dir, const std::string& tool) {
-  auto kv = read_case(dir);
+  auto kv = test_support::read_case(dir);
   const std::string out = test_support::temp_dir();
   std::string cmd = tool_path(tool) + " --quiet --net " + dir + "/start.net --patterns " + dir + "/" +
                     kv["train"] + " --learn-func " + kv["learn_func"] + " --learn-params " + spaces(kv["learn_params"]) +

@@ -20,17 +20,6 @@ namespace {
 using test_support::read_file;
 using test_support::shared_path;
 
-std::map<std::string, std::string> case_settings(const std::string& dir) {
-  std::map<std::string, std::string> kv;
-  std::istringstream in(read_file(dir + "/case.txt"));
-  std::string line;
-  while (std::getline(in, line)) {
-    const size_t eq = line.find('=');
-    if (eq != std::string::npos) kv[line.substr(0, eq)] = line.substr(eq + 1);
-  }
-  return kv;
-}
-
 std::vector<float> numbers(const std::string& list) {
   std::vector<float> out;
   std::string item;
@@ -55,7 +44,7 @@ class GoldenInit : public ::testing::TestWithParam<std::string> {};
 TEST_P(GoldenInit, NetAfterInitNet) {
   REQUIRE_SHARED();
   const std::string dir = shared_path("golden/train-ff/" + GetParam());
-  auto kv = case_settings(dir);
+  auto kv = test_support::read_case(dir);
   nets::LoadedNet loaded = nets::load_net(read_file(dir + "/start.net"), dir + "/start.net");
   nets::Network net = loaded.net;
   nets::NetState state = net.loaded_state();
@@ -128,7 +117,7 @@ class GoldenResult : public ::testing::TestWithParam<std::string> {};
 TEST_P(GoldenResult, ResultFileFromLastSavedNet) {
   REQUIRE_SHARED();
   const std::string dir = shared_path("golden/train-ff/" + GetParam());
-  auto kv = case_settings(dir);
+  auto kv = test_support::read_case(dir);
   ASSERT_EQ(last_word(kv.at("saved_at")), kv.at("cycles"));
   const std::string net_path = dir + "/trained_" + kv.at("cycles") + ".net";
   nets::LoadedNet loaded = nets::load_net(read_file(net_path), net_path);

@@ -81,4 +81,14 @@ std::string without_timestamps(const std::string& text) {
   return out;
 }
 
+std::map<std::string, std::string> read_case(const std::string& dir) {
+  std::map<std::string, std::string> settings;
+  std::istringstream in(read_file(dir + "/case.txt"));
+  for (std::string line; std::getline(in, line);) {
+    const size_t eq = line.find('=');
+    if (eq != std::string::npos) settings[line.substr(0, eq)] = line.substr(eq + 1);
+  }
+  return settings;
+}
+
 }  // namespace test_support

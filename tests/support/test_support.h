@@ -3,6 +3,7 @@
 // reading files, comparing SNNS files except their timestamp line.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,9 @@ RunResult run(const std::string& command, const std::string& input = {});
 // samples/SCRIPT on this build in its reduced form (--reduced), writing into
 // out_dir, with SOURCE_DATE_EPOCH=0 and GNU parallel's state beside out_dir.
 RunResult run_reduced_sample(const std::string& script, const std::string& out_dir);
+
+// A golden case's settings: DIR/case.txt's key=value lines.
+std::map<std::string, std::string> read_case(const std::string& dir);
 
 // Drops every line that starts with "generated at " (SNNS's timestamps).
 std::string without_timestamps(const std::string& text);
