@@ -248,11 +248,13 @@ TEST(Layered, GradientMatchesFfGradient) {
           ASSERT_EQ(bits(e_plain), bits(e_fast));
         }
         // Which operand's not-a-number a product or sum passes on is the
-    // compiler's choice (it commutes them freely), so a not-a-number matches
-    // any other; every number, and the sign of every zero, must match.
-    for (size_t i = 0; i < plain.size(); ++i)
-      if (!(std::isnan(plain[i]) && std::isnan(fast[i])))
-        ASSERT_EQ(bits(plain[i]), bits(fast[i])) << "slope " << i << ", dmax " << rule.dmax;
+        // compiler's choice (it commutes them freely), so a not-a-number matches
+        // any other; every number, and the sign of every zero, must match.
+        for (size_t i = 0; i < plain.size(); ++i) {
+          if (!(std::isnan(plain[i]) && std::isnan(fast[i]))) {
+            ASSERT_EQ(bits(plain[i]), bits(fast[i])) << "slope " << i << ", dmax " << rule.dmax;
+          }
+        }
         for (int u = 0; u < net.unit_count; ++u) ASSERT_EQ(bits(plain_state.out[u]), bits(fast_state.out[u]));
         ++seed;
       }
@@ -468,9 +470,11 @@ TEST(PatternLanes, ZerosAndNotNumbers) {
     // Which operand's not-a-number a product or sum passes on is the
     // compiler's choice (it commutes them freely), so a not-a-number matches
     // any other; every number, and the sign of every zero, must match.
-    for (size_t i = 0; i < plain.size(); ++i)
-      if (!(std::isnan(plain[i]) && std::isnan(fast[i])))
+    for (size_t i = 0; i < plain.size(); ++i) {
+      if (!(std::isnan(plain[i]) && std::isnan(fast[i]))) {
         ASSERT_EQ(bits(plain[i]), bits(fast[i])) << "slope " << i << ", dmax " << rule.dmax;
+      }
+    }
   }
 }
 
