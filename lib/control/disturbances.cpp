@@ -16,8 +16,8 @@ double Disturbances::apply(std::uint64_t seed, robot::RobotModel& model, robot::
   robot::SimulationOptions& s = run.simulation;
   s.payload = payload;
   s.motor_scale = motor_scale;
-  s.rough.max_height = floor_roughness;
-  s.rough.seed = seed;
+  s.terrain.rough.max_height = floor_roughness;
+  s.terrain.rough.seed = seed;
   s.pushes.clear();
   if (!push_impulse) return -1;
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);

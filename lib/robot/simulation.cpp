@@ -37,7 +37,7 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
   if (!(options.motor_scale >= 0)) throw std::invalid_argument("motor scale must not be negative");
   if (!(options.stop_fudge_factor >= 0 && options.stop_fudge_factor <= 1))
     throw std::invalid_argument("stop fudge factor must be in [0, 1]");
-  if (!(options.rough.max_height >= 0)) throw std::invalid_argument("rough floor height must not be negative");
+  if (!(options.terrain.rough.max_height >= 0)) throw std::invalid_argument("rough floor height must not be negative");
   for (double a : start_pose)
     if (!std::isfinite(a)) throw std::invalid_argument("start pose is not finite");
   messages_at_start_ = ode_messages;

@@ -1,7 +1,7 @@
 #pragma once
 // The ODE world built from a RobotModel: 13 boxes (body, and thigh, shin, paw
 // per leg), 12 hinges about the lateral axis with the paper's limits as stops,
-// a floor plane and optional static floor boxes. The robot is created in the
+// a floor plane and the terrain's static boxes (terrain.h). The robot is created in the
 // all-zero pose (so that ODE's zero angle is "leg straight down, paw level"),
 // then moved to the start pose. Contacts per KNOWN-GOOD §6: dContactApprox1
 // with soft ERP/CFM derived from the per-point stiffness and damping and the
@@ -23,24 +23,12 @@
 #include <vector>
 
 #include "lib/robot/robot_model.h"
+#include "lib/robot/terrain.h"
 
 struct dxGeom;  // ODE's geom type (dGeomID is dxGeom*)
 struct dSurfaceParameters;
 
 namespace robot {
-
-// A scatter of static boxes on the floor (KNOWN-GOOD §8): footprints uniform
-// in [min_footprint, max_footprint], heights uniform in [0.2 H, H], centres
-// uniform over the strip, none within flat_radius of the start position.
-struct RoughFloor {
-  double max_height = 0;  // H, m; 0 = flat floor
-  int boxes = 1000;
-  double min_footprint = 0.10, max_footprint = 0.30;  // m
-  double x_min = -25.5, x_max = 1.0;                  // m, along the path (toward -x)
-  double z_half_width = 1.5;                          // m
-  double flat_radius = 0.6;                           // m, around the start
-  std::uint64_t seed = 1;
-};
 
 // One physics step of force impulse/h on the body centre.
 struct LateralPush {
@@ -92,7 +80,7 @@ struct SimulationOptions {
   double payload = 0;        // kg added to the body
   double motor_scale = 1;    // multiplies every motor's maximum force
   std::vector<LateralPush> pushes;  // in time order
-  RoughFloor rough;
+  Terrain terrain;  // rough floor, stairs, ramp (terrain.h)
   // A body faster than this has blown up: step() stops with SimulationError
   // while the state is still finite (ODE itself would abort on NaN).
   double max_speed = 100;           // m/s

@@ -1,10 +1,9 @@
-// The floor: the plane and the rough floor's seeded boxes, and the robot's
+// The floor: the plane and the terrain's boxes (terrain.h), and the robot's
 // own broad phase against them.
 #include "lib/robot/simulation.h"
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <stdexcept>
 
 #include "lib/robot/simulation_ode.h"
@@ -14,26 +13,14 @@ namespace robot {
 void Simulation::build_floor() {
   Ode& o = *ode_;
   dCreatePlane(o.floor_space, 0, 1, 0, 0);
-  const RoughFloor& r = options_.rough;
-  if (r.max_height <= 0) return;
-  if (r.boxes < 0 || !(r.min_footprint > 0) || r.max_footprint < r.min_footprint || !(r.x_max > r.x_min) ||
-      !(r.z_half_width > 0))
-    throw std::invalid_argument("bad rough floor parameters");
-  // Own mapping from the 64-bit engine, so a seed gives the same floor with
-  // any standard library.
-  std::mt19937_64 rng(r.seed);
-  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * ((rng() >> 11) * 0x1.0p-53); };
-  int placed = 0;
-  for (long tries = 0; placed < r.boxes && tries < 100L * r.boxes + 1000; ++tries) {
-    const double sx = uniform(r.min_footprint, r.max_footprint), sz = uniform(r.min_footprint, r.max_footprint);
-    const double height = uniform(0.2 * r.max_height, r.max_height);
-    const double x = uniform(r.x_min, r.x_max), z = uniform(-r.z_half_width, r.z_half_width);
-    // Keep the start area flat: no part of the box within flat_radius.
-    const double dx = std::max(0.0, std::abs(x) - sx / 2), dz = std::max(0.0, std::abs(z) - sz / 2);
-    if (std::hypot(dx, dz) < r.flat_radius) continue;
-    dGeomID g = dCreateBox(o.floor_space, sx, height, sz);
-    dGeomSetPosition(g, x, height / 2, z);
-    ++placed;
+  for (const FloorBox& b : floor_boxes(options_.terrain)) {
+    dGeomID g = dCreateBox(o.floor_space, b.size_x, b.size_y, b.size_z);
+    dGeomSetPosition(g, b.x, b.y, b.z);
+    if (b.angle != 0) {
+      dMatrix3 R;
+      dRFromAxisAndAngle(R, 0, 0, 1, b.angle);
+      dGeomSetRotation(g, R);
+    }
   }
 }
 

@@ -43,8 +43,8 @@ TEST(Disturbances, ApplyPutsEachWhereTheSimulationReadsIt) {
   EXPECT_EQ(model.contact.friction, 0.4);
   EXPECT_EQ(run.simulation.payload, 6);
   EXPECT_EQ(run.simulation.motor_scale, 0.5);
-  EXPECT_EQ(run.simulation.rough.max_height, 0.01);
-  EXPECT_EQ(run.simulation.rough.seed, 9u);
+  EXPECT_EQ(run.simulation.terrain.rough.max_height, 0.01);
+  EXPECT_EQ(run.simulation.terrain.rough.seed, 9u);
   ASSERT_EQ(run.simulation.pushes.size(), 1u);
   EXPECT_EQ(run.simulation.pushes[0].time, 12.5);
   EXPECT_EQ(run.simulation.pushes[0].impulse, 7);

@@ -70,8 +70,8 @@ TEST(PhysicsModel, AFailedSolveRedoneAsTwoHalfStepsDoesNotDiverge) {
   o.physics_step = 0.01;
   o.motor_rows = MotorRows::Boxed;
   o.stop_fudge_factor = 1;
-  o.rough.max_height = 0.005;
-  o.rough.seed = 15;
+  o.terrain.rough.max_height = 0.005;
+  o.terrain.rough.seed = 15;
   o.split_failed_steps = false;
   const WalkSummary kept = walk(m, 660, o);
   EXPECT_TRUE(kept.diverged);

@@ -175,8 +175,8 @@ TEST(Walk, RoughFloorIsSeededAndChangesTheWalk) {
   auto walk = [&](double height, std::uint64_t seed) {
     Teacher teacher(m, TeacherOptions{});
     RunOptions o = short_run(teacher, 200);
-    o.simulation.rough.max_height = height;
-    o.simulation.rough.seed = seed;
+    o.simulation.terrain.rough.max_height = height;
+    o.simulation.terrain.rough.seed = seed;
     return run_walk(m, o, teacher);
   };
   const WalkSummary a = walk(0.01, 3), b = walk(0.01, 3), other = walk(0.01, 4), flat = walk(0, 3);
