@@ -16,7 +16,8 @@
 # (ellipse or reflex) or the nets' files, separated by spaces. Writes OUT_DIR/robustness.md (the table)
 # and OUT_DIR/robustness.tsv (one row per walk: ode-runner's summary columns
 # but wall_seconds, then condition and column). The conditions are
-# ode-runner's (ode-runner --list-conditions); --quick runs its short list,
+# ode-runner's robustness list (ode-runner --list-conditions robustness);
+# --quick runs its short list,
 # --only the conditions of those labels ("none,push 5 N s"). --walk-flags
 # adds ode-runner options to every walk (say, another physics; not what the
 # sweep sets: controller, nets, trials, seed, duration, condition).
@@ -62,7 +63,7 @@ mkdir -p "$out/robustness"
 out=$(cd "$out" && pwd)
 sweep=$out/robustness
 
-mapfile -t conditions < <("$tools/ode-runner" --list-conditions "$([ "$quick" = 1 ] && echo quick || echo all)")
+mapfile -t conditions < <("$tools/ode-runner" --list-conditions "$([ "$quick" = 1 ] && echo quick || echo robustness)")
 # (ode-runner refuses an unknown label when it reads the sweep.)
 [ -z "$only" ] || IFS=, read -r -a conditions <<< "$only"
 

@@ -99,8 +99,12 @@ void run(const po::variables_map& vm) {
   if (vm.count("sweep")) return run_sweep(vm);
   if (vm.count("part") || vm.count("list-parts")) throw cli::UsageError("--part and --list-parts go with --sweep");
   if (vm.count("list-conditions")) {
-    for (const control::Condition& c : control::conditions())
-      if (vm["list-conditions"].as<std::string>() == "all" || c.quick) std::cout << c.label << "\n";
+    try {
+      for (const std::string& label : control::condition_labels(vm["list-conditions"].as<std::string>()))
+        std::cout << label << "\n";
+    } catch (const std::invalid_argument& e) {
+      throw cli::UsageError(std::string("--list-conditions: ") + e.what());
+    }
     return;
   }
   const std::string if_none = vm["if-none"].as<std::string>();
@@ -173,7 +177,8 @@ po::options_description own_options() {
      "when no net qualifies for --best: fail (exit 1) or skip (write nothing)")
     ("condition", po::value<std::vector<std::string>>(), "walk under this named disturbance (repeatable)")
     ("list-conditions", po::value<std::string>()->implicit_value("all"),
-     "print the condition labels (all, or quick: the short list) and exit")
+     "print the condition labels and exit: all, quick (the short list), robustness (samples/robustness.sh's "
+     "table) or terrain (none and issue 23's stairs, ramps, rough floors and kicks)")
     ("best-by", po::value<std::string>()->default_value("distance"),
      "distance: the net that walks farthest without falling; walks: the one with the most walking trials, then "
      "the fewest falls, then the farthest (for disturbed walks)")

@@ -1,12 +1,14 @@
 #include "lib/control/disturbances.h"
 
 #include <random>
+#include <stdexcept>
 
 namespace control {
 
 bool Disturbances::operator==(const Disturbances& o) const {
   return friction == o.friction && payload == o.payload && motor_scale == o.motor_scale &&
-         floor_roughness == o.floor_roughness && push_impulse == o.push_impulse && push_time == o.push_time &&
+         floor_roughness == o.floor_roughness && stairs == o.stairs && ramp == o.ramp &&
+         kick_speed == o.kick_speed && kick_every == o.kick_every && push_impulse == o.push_impulse && push_time == o.push_time &&
          push_every == o.push_every && sensor_noise_deg == o.sensor_noise_deg && imu_noise_deg == o.imu_noise_deg &&
          command_noise_deg == o.command_noise_deg;
 }
@@ -18,11 +20,24 @@ double Disturbances::apply(std::uint64_t seed, robot::RobotModel& model, robot::
   s.motor_scale = motor_scale;
   s.terrain.rough.max_height = floor_roughness;
   s.terrain.rough.seed = seed;
+  s.terrain.stairs = stairs;
+  s.terrain.ramp = ramp;
+  const double duration = run.control_steps * run.control_step;
+  s.kicks.clear();
+  if (kick_speed != 0) {
+    if (!(kick_speed > 0) || !(kick_every > 0)) throw std::invalid_argument("kick speed and interval must be positive");
+    // A stream of its own, so that adding kicks leaves the push times as they were.
+    std::mt19937_64 rng(seed ^ 0x6a09e667f3bcc909ULL);
+    auto uniform = [&rng] { return (rng() >> 11) * 0x1.0p-53; };
+    for (double time = kick_every; time < duration; time += kick_every) {
+      const double vx = kick_speed * (2 * uniform() - 1);
+      s.kicks.push_back({time, {vx, kick_speed * (2 * uniform() - 1)}});
+    }
+  }
   s.pushes.clear();
   if (!push_impulse) return -1;
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
   auto uniform = [&rng] { return (rng() >> 11) * 0x1.0p-53; };
-  const double duration = run.control_steps * run.control_step;
   if (push_every > 0) {
     for (double start = 0; start + push_every <= duration; start += push_every) {
       const double time = start + push_every * (0.1 + 0.8 * uniform());

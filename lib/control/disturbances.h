@@ -18,6 +18,8 @@ struct Disturbances {
   double payload = 0;          // kg added to the body
   double motor_scale = 1;      // factor on every motor's tau_max (weaker motors < 1)
   double floor_roughness = 0;  // H, m: rough floor boxes up to H on the path; 0 = flat
+  robot::Stairs stairs;        // rise 0 = none (terrain.h: a flight up and down ahead)
+  robot::Ramp ramp;            // angle 0 = none (a ramp up and down ahead)
   // A lateral push of this impulse (N·s along +z) at push_time (gait time, s),
   // or, without a time, at one drawn from the trial's seed.
   std::optional<double> push_impulse;
@@ -26,6 +28,11 @@ struct Disturbances {
   // drawn from the seed (+z or -z) at a time drawn in each push_every of the
   // walk (in its middle 80%, so pushes are at least 0.2 push_every apart).
   double push_every = 0;
+  // legged_gym's push: every kick_every seconds of gait time (at kick_every,
+  // 2 kick_every, ...) the body's horizontal velocity is set to a vector drawn
+  // from the seed, each axis uniform in [-kick_speed, kick_speed]; 0 = none.
+  double kick_speed = 0;    // m/s
+  double kick_every = 15;   // s (legged_gym's push_interval_s)
   double sensor_noise_deg = 0;  // Gaussian SD on the angles a net sees (the teacher is open loop)
   double imu_noise_deg = 0;     // Gaussian SD on the IMU a net sees: deg on roll and pitch, deg/s on rates
   double command_noise_deg = 0; // Gaussian SD on every executed target (DART's noise)
@@ -36,7 +43,7 @@ struct Disturbances {
 
   // Puts them into a trial's model and run options; `seed` lays the rough
   // floor and draws the push time (in the middle half of the walk: the gait
-  // established, time left to fall). Returns the (first) push time, < 0 for
+  // established, time left to fall) and the kicks' velocities. Returns the (first) push time, < 0 for
   // none. Sensor, IMU and command noise are the controller's to apply
   // (NetGaitControllerOptions, RolloutOptions).
   double apply(std::uint64_t seed, robot::RobotModel& model, robot::RunOptions& run) const;

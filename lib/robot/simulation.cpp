@@ -34,6 +34,14 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
     if (!std::isfinite(push.time) || (i > 0 && push.time < options.pushes[i - 1].time))
       throw std::invalid_argument("push times must be in order");
   }
+  for (std::size_t i = 0; i < options.kicks.size(); ++i) {
+    const Kick& kick = options.kicks[i];
+    if (!std::isfinite(kick.velocity[0]) || !std::isfinite(kick.velocity[1]) ||
+        std::hypot(kick.velocity[0], kick.velocity[1]) > options.max_speed / 2)
+      throw std::invalid_argument("kick velocity too large (it alone would make the state diverge)");
+    if (!std::isfinite(kick.time) || (i > 0 && kick.time < options.kicks[i - 1].time))
+      throw std::invalid_argument("kick times must be in order");
+  }
   if (!(options.motor_scale >= 0)) throw std::invalid_argument("motor scale must not be negative");
   if (!(options.stop_fudge_factor >= 0 && options.stop_fudge_factor <= 1))
     throw std::invalid_argument("stop fudge factor must be in [0, 1]");

@@ -36,6 +36,23 @@ struct LateralPush {
   double impulse = 0;   // N·s along +z (left); negative = toward -z
 };
 
+// legged_gym's push: at `time` the body's horizontal velocity is set to
+// `velocity` (x, z), and every link gets the same change, so the robot moves
+// on as a whole with its joints' motion kept (as setting a floating base's
+// velocity does in a reduced-coordinate simulator).
+struct Kick {
+  double time = -1;                  // s (simulation clock); < 0 = none
+  std::array<double, 2> velocity{};  // m/s, world x and z
+};
+
+// A kick as it was applied.
+struct AppliedKick {
+  double time = 0;                   // s, simulation clock
+  std::array<double, 2> velocity{};  // m/s, x and z, as set
+  std::array<double, 2> delta_v{};   // m/s, x and z: the change of the body's velocity
+  double impulse = 0;                // N·s: the whole robot's mass (payload included) × |delta_v|
+};
+
 // dWorldStep (direct LCP, the default) or dWorldQuickStep (iterative: cheaper
 // per step, but it drifts, yaws and falls at 5 ms; KNOWN-GOOD §9).
 enum class Solver { Step, QuickStep };
@@ -80,6 +97,7 @@ struct SimulationOptions {
   double payload = 0;        // kg added to the body
   double motor_scale = 1;    // multiplies every motor's maximum force
   std::vector<LateralPush> pushes;  // in time order
+  std::vector<Kick> kicks;          // in time order
   Terrain terrain;  // rough floor, stairs, ramp (terrain.h)
   // A body faster than this has blown up: step() stops with SimulationError
   // while the state is still finite (ODE itself would abort on NaN).
@@ -139,6 +157,8 @@ class Simulation {
   // The body's angular velocity, rad/s, world frame.
   std::array<double, 3> body_angular_velocity() const;
   std::vector<LinkPose> link_poses() const;
+  // The kicks applied so far, in order.
+  const std::vector<AppliedKick>& kicks() const { return applied_kicks_; }
 
  private:
   struct Ode;
@@ -159,12 +179,15 @@ class Simulation {
   void index_floor();
   void collide_floor();
   void place(const Angles& pose);
+  void kick(const Kick& kick);
 
   RobotModel model_;
   SimulationOptions options_;
   std::unique_ptr<Ode> ode_;
   long steps_ = 0;
   std::size_t next_push_ = 0;  // index into options_.pushes
+  std::size_t next_kick_ = 0;  // index into options_.kicks
+  std::vector<AppliedKick> applied_kicks_;
   Bumpers bumpers_{};
   bool body_contact_ = false;
   int contact_points_ = 0;

@@ -44,10 +44,34 @@ bool Simulation::advance(double h, double push) {
   return thread_ode_messages == messages;
 }
 
+void Simulation::kick(const Kick& kick) {
+  Ode& o = *ode_;
+  const dReal* v = dBodyGetLinearVel(o.body);
+  AppliedKick applied;
+  applied.time = time();
+  applied.velocity = kick.velocity;
+  applied.delta_v = {kick.velocity[0] - v[0], kick.velocity[1] - v[2]};
+  double mass = 0;
+  auto add = [&](dBodyID b) {
+    const dReal* w = dBodyGetLinearVel(b);
+    dBodySetLinearVel(b, w[0] + applied.delta_v[0], w[1], w[2] + applied.delta_v[1]);
+    dMass m;
+    dBodyGetMass(b, &m);
+    mass += m.mass;
+  };
+  add(o.body);
+  for (const auto& leg : o.links)
+    for (dBodyID b : leg) add(b);
+  applied.impulse = mass * std::hypot(applied.delta_v[0], applied.delta_v[1]);
+  applied_kicks_.push_back(applied);
+}
+
 void Simulation::step() {
   Ode& o = *ode_;
   const double h = options_.physics_step;
   const double t = time();
+  for (; next_kick_ < options_.kicks.size() && t + h / 2 >= options_.kicks[next_kick_].time; ++next_kick_)
+    if (options_.kicks[next_kick_].time >= 0) kick(options_.kicks[next_kick_]);
   double push = 0;
   for (; next_push_ < options_.pushes.size() && t + h / 2 >= options_.pushes[next_push_].time; ++next_push_)
     if (options_.pushes[next_push_].time >= 0) push += options_.pushes[next_push_].impulse;

@@ -36,6 +36,9 @@ struct Stairs {
   double tread = 0.25;   // m
   double start = 0.5;    // m ahead
   double width = 3.0;    // m across the path, centred on it
+  bool operator==(const Stairs& o) const {
+    return rise == o.rise && steps == o.steps && tread == o.tread && start == o.start && width == o.width;
+  }
 };
 
 // A ramp up at `angle`, a level top, and a ramp down at the same angle, each
@@ -48,6 +51,10 @@ struct Ramp {
   double start = 0.5;    // m ahead
   double width = 3.0;    // m
   double thickness = 0.2;  // m, the slope boxes' (their undersides are below the floor)
+  bool operator==(const Ramp& o) const {
+    return angle_deg == o.angle_deg && run == o.run && top == o.top && start == o.start && width == o.width &&
+           thickness == o.thickness;
+  }
 };
 
 struct Terrain {

@@ -73,6 +73,7 @@ WalkSummary WalkMetrics::finish(const Simulation& sim, double wall_seconds) cons
   s.fell = fell_;
   s.fall_time = fall_time_;
   s.diverged = diverged_;
+  s.kicks = sim.kicks();
   s.sim_seconds = sim.steps() * sim.physics_step();
   s.wall_seconds = wall_seconds;
   double total = 0;
@@ -114,20 +115,28 @@ double signal_period(const std::vector<double>& times, const std::vector<double>
 std::string summary_tsv_header() {
   return "distance_m\tlateral_drift_m\theading_change_deg\tmax_roll_deg\tmax_pitch_deg\tfell\tfall_time_s\t"
          "sim_seconds\twall_seconds\tmean_speed_mps\trms_hip_deg\trms_knee_deg\trms_ankle_deg\trms_all_deg\t"
-         "duty_fl\tduty_fr\tduty_rl\tduty_rr\tgait_period_s\tcontrol_steps\tphysics_steps\tsolver_messages\n";
+         "duty_fl\tduty_fr\tduty_rl\tduty_rr\tgait_period_s\tcontrol_steps\tphysics_steps\tsolver_messages\tkicks\t"
+         "kick_impulse_Ns\n";
 }
 
 std::string summary_tsv_row(const WalkSummary& s) {
   char fall[32] = "NA";
   if (s.fell) std::snprintf(fall, sizeof fall, "%.3f", s.fall_time);
+  char impulse[32] = "NA";
+  if (!s.kicks.empty()) {
+    double sum = 0;
+    for (const AppliedKick& k : s.kicks) sum += k.impulse;
+    std::snprintf(impulse, sizeof impulse, "%.3f", sum / s.kicks.size());
+  }
   char row[512];
   std::snprintf(row, sizeof row,
                 "%.4f\t%.4f\t%.3f\t%.3f\t%.3f\t%d\t%s\t%.3f\t%.3f\t%.5f\t%.3f\t%.3f\t%.3f\t%.3f\t%.4f\t%.4f\t%.4f\t"
-                "%.4f\t%.4f\t%ld\t%ld\t%ld\n",
+                "%.4f\t%.4f\t%ld\t%ld\t%ld\t%zu\t%s\n",
                 s.distance, s.lateral_drift, s.heading_change, s.max_roll, s.max_pitch, s.fell ? 1 : 0, fall,
                 s.sim_seconds, s.wall_seconds, s.mean_speed, s.tracking_rms[0], s.tracking_rms[1],
                 s.tracking_rms[2], s.tracking_rms_all, s.bumper_duty[0], s.bumper_duty[1], s.bumper_duty[2],
-                s.bumper_duty[3], s.gait_period, s.control_steps, s.physics_steps, s.solver_messages);
+                s.bumper_duty[3], s.gait_period, s.control_steps, s.physics_steps, s.solver_messages,
+                s.kicks.size(), impulse);
   return row;
 }
 
@@ -149,7 +158,15 @@ std::string summary_text(const WalkSummary& s) {
                 s.tracking_rms[2], s.tracking_rms_all, s.bumper_duty[0], s.bumper_duty[1], s.bumper_duty[2],
                 s.bumper_duty[3], s.gait_period, s.sim_seconds, s.wall_seconds,
                 s.wall_seconds > 0 ? s.sim_seconds / s.wall_seconds : 0.0, s.solver_messages);
-  return text;
+  std::string out = text;
+  for (const AppliedKick& k : s.kicks) {
+    std::snprintf(text, sizeof text,
+                  "kick at t = %.2f s: velocity set to (%.3f, %.3f) m/s (x, z), delta v (%.3f, %.3f) m/s, "
+                  "impulse m dv = %.2f N s\n",
+                  k.time, k.velocity[0], k.velocity[1], k.delta_v[0], k.delta_v[1], k.impulse);
+    out += text;
+  }
+  return out;
 }
 
 }  // namespace robot

@@ -30,6 +30,7 @@ struct WalkSummary {
   // The simulation diverged and the walk ended there (RunOptions::
   // divergence_ends_walk); it then counts as a fall at that time.
   bool diverged = false;
+  std::vector<AppliedKick> kicks;  // each kick the body took (SimulationOptions::kicks)
 };
 
 class WalkMetrics {
@@ -64,6 +65,8 @@ class WalkMetrics {
 // TSV: a header line and one row. The first columns are
 // distance_m lateral_drift_m heading_change_deg max_roll_deg max_pitch_deg
 // fell fall_time_s sim_seconds wall_seconds; fall_time_s is NA without a fall.
+// The last two are kicks (how many) and kick_impulse_Ns (their mean impulse
+// m·|Δv|, NA without kicks).
 std::string summary_tsv(const WalkSummary& summary);
 std::string summary_tsv_header();
 std::string summary_tsv_row(const WalkSummary& summary);

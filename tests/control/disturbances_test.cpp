@@ -19,7 +19,9 @@ TEST(Disturbances, EveryFieldDepartsFromTheNominalWalk) {
       [](Disturbances& d) { d.friction = 0.4; },        [](Disturbances& d) { d.payload = 6; },
       [](Disturbances& d) { d.motor_scale = 0.5; },     [](Disturbances& d) { d.floor_roughness = 0.005; },
       [](Disturbances& d) { d.push_impulse = 5; },      [](Disturbances& d) { d.push_time = 3; },
-      [](Disturbances& d) { d.sensor_noise_deg = 2; },
+      [](Disturbances& d) { d.sensor_noise_deg = 2; },  [](Disturbances& d) { d.stairs.rise = 0.04; },
+      [](Disturbances& d) { d.stairs.tread = 0.3; },    [](Disturbances& d) { d.ramp.angle_deg = 5; },
+      [](Disturbances& d) { d.kick_speed = 1; },        [](Disturbances& d) { d.kick_every = 10; },
   };
   for (std::size_t i = 0; i < changes.size(); ++i) {
     Disturbances d;
@@ -91,6 +93,56 @@ TEST(Disturbances, AnUntimedPushFallsInTheMiddleHalfOfTheWalkByTheSeed) {
     EXPECT_LE(t, 45.0);
   }
   EXPECT_EQ(Disturbances{}.apply(1, model, run), -1) << "no push";
+}
+
+TEST(Disturbances, TerrainGoesIntoTheSimulationsTerrain) {
+  Disturbances d;
+  d.stairs.rise = 0.04;
+  d.ramp.angle_deg = 10;
+  robot::RobotModel model;
+  robot::RunOptions run;
+  d.apply(3, model, run);
+  EXPECT_EQ(run.simulation.terrain.stairs.rise, 0.04);
+  EXPECT_EQ(run.simulation.terrain.stairs.steps, 3);
+  EXPECT_EQ(run.simulation.terrain.ramp.angle_deg, 10);
+}
+
+// legged_gym's rule: at kick_every, 2 kick_every, ... (not at the walk's
+// end), each axis uniform in [-V, V], drawn from the seed alone.
+TEST(Disturbances, KicksComeEveryIntervalWithVelocitiesFromTheSeed) {
+  Disturbances d;
+  d.kick_speed = 1.0;
+  robot::RobotModel model;
+  robot::RunOptions run;
+  run.control_steps = 1200;  // 60 s
+  d.apply(7, model, run);
+  const std::vector<robot::Kick> kicks = run.simulation.kicks;
+  ASSERT_EQ(kicks.size(), 3u);
+  double spread = 0;
+  for (std::size_t i = 0; i < kicks.size(); ++i) {
+    EXPECT_EQ(kicks[i].time, 15.0 * (i + 1));
+    for (double v : kicks[i].velocity) {
+      EXPECT_LE(std::abs(v), 1.0);
+      spread = std::max(spread, std::abs(v));
+    }
+  }
+  EXPECT_GT(spread, 0.2);
+  d.apply(7, model, run);
+  ASSERT_EQ(run.simulation.kicks.size(), 3u);  // replaced, not added to
+  EXPECT_EQ(run.simulation.kicks[1].velocity, kicks[1].velocity);
+  EXPECT_TRUE(run.simulation.pushes.empty());
+  d.apply(8, model, run);
+  EXPECT_NE(run.simulation.kicks[1].velocity, kicks[1].velocity);
+  // The push times of a seed do not move when kicks are added.
+  Disturbances pushed;
+  pushed.push_impulse = 5;
+  const double alone = pushed.apply(7, model, run);
+  pushed.kick_speed = 1.0;
+  EXPECT_EQ(pushed.apply(7, model, run), alone);
+  d.kick_every = 20;
+  d.apply(7, model, run);
+  ASSERT_EQ(run.simulation.kicks.size(), 2u);
+  EXPECT_EQ(run.simulation.kicks[1].time, 40.0);
 }
 
 }  // namespace

@@ -49,6 +49,15 @@ const NumberOption kNumbers[] = {
   {"payload", "extra body mass (kg)", 1, [](WalkSetup& s) -> double& { return s.disturbances.payload; }},
   {"motor-scale", "factor on every motor's tau_max (weaker motors < 1)", 1, [](WalkSetup& s) -> double& { return s.disturbances.motor_scale; }},
   {"floor-roughness", "rough floor: random boxes up to H (m) on the path; 0 = flat", 1, [](WalkSetup& s) -> double& { return s.disturbances.floor_roughness; }},
+  {"stairs", "a flight of stairs ahead, up then down: riser height (cm; 0 = none)", 100, [](WalkSetup& s) -> double& { return s.disturbances.stairs.rise; }},
+  {"stairs-tread", "stairs: tread length (cm)", 100, [](WalkSetup& s) -> double& { return s.disturbances.stairs.tread; }},
+  {"stairs-start", "stairs: the first riser this far ahead of the body centre's start (cm)", 100, [](WalkSetup& s) -> double& { return s.disturbances.stairs.start; }},
+  {"ramp", "a ramp ahead, up, a level top, down: slope (deg; 0 = none)", 1, [](WalkSetup& s) -> double& { return s.disturbances.ramp.angle_deg; }},
+  {"ramp-run", "ramp: horizontal length of each slope (cm)", 100, [](WalkSetup& s) -> double& { return s.disturbances.ramp.run; }},
+  {"ramp-top", "ramp: length of the level top (cm)", 100, [](WalkSetup& s) -> double& { return s.disturbances.ramp.top; }},
+  {"ramp-start", "ramp: its foot this far ahead of the body centre's start (cm)", 100, [](WalkSetup& s) -> double& { return s.disturbances.ramp.start; }},
+  {"kick", "every --kick-every s, set the body's horizontal velocity to one drawn uniformly in [-V, V] per axis (m/s; 0 = none)", 1, [](WalkSetup& s) -> double& { return s.disturbances.kick_speed; }},
+  {"kick-every", "seconds between kicks (the first at this gait time)", 1, [](WalkSetup& s) -> double& { return s.disturbances.kick_every; }},
   {"push-every", "with --push: instead of one push, one in each S seconds, direction drawn (0 = one push)", 1, [](WalkSetup& s) -> double& { return s.disturbances.push_every; }},
   {"command-noise", "Gaussian SD (deg) added to every executed target angle (DART); the labels stay clean", 1, [](WalkSetup& s) -> double& { return s.disturbances.command_noise_deg; }},
   {"reflex-roll-gain", "reflex teacher: stance paw height per body roll (m/rad)", 1, [](WalkSetup& s) -> double& { return s.reflex.roll_gain; }},
@@ -60,7 +69,8 @@ const NumberOption kNumbers[] = {
 const CountOption kCounts[] = {
   {"quick-iterations", "dWorldQuickStep iterations", [](WalkSetup& s) -> int& { return s.run.simulation.quick_step_iterations; }},
   {"contacts", "contact points per geom pair", [](WalkSetup& s) -> int& { return s.model.contact.max_points; }},
-  {"rough-boxes", "number of rough floor boxes", [](WalkSetup& s) -> int& { return s.run.simulation.rough.boxes; }},
+  {"rough-boxes", "number of rough floor boxes", [](WalkSetup& s) -> int& { return s.run.simulation.terrain.rough.boxes; }},
+  {"stairs-steps", "stairs: steps up (and as many down)", [](WalkSetup& s) -> int& { return s.disturbances.stairs.steps; }},
 };
 // clang-format on
 
@@ -137,6 +147,17 @@ WalkSetup setup(const po::variables_map& vm) {
   setup.teacher.tabulate = vm.count("no-ik-table") == 0;
   setup.reflex.touchdown = vm.count("no-touchdown") == 0;
   if (!(setup.disturbances.push_every >= 0)) throw cli::UsageError("--push-every must not be negative");
+  const Disturbances& d = setup.disturbances;
+  if (!(d.stairs.rise >= 0)) throw cli::UsageError("--stairs must not be negative");
+  if (d.stairs.rise > 0 && !(d.stairs.tread > 0)) throw cli::UsageError("--stairs-tread must be positive");
+  if (d.stairs.rise > 0 && !(d.stairs.steps >= 1 && d.stairs.steps <= 100))
+    throw cli::UsageError("--stairs-steps must be in 1..100");
+  if (!(d.stairs.start >= 0) || !(d.ramp.start >= 0)) throw cli::UsageError("--stairs-start and --ramp-start must not be negative");
+  if (!(d.ramp.angle_deg >= 0 && d.ramp.angle_deg < 45)) throw cli::UsageError("--ramp must be in [0, 45) deg");
+  if (d.ramp.angle_deg > 0 && !(d.ramp.run > 0 && d.ramp.top >= 0))
+    throw cli::UsageError("--ramp-run must be positive and --ramp-top not negative");
+  if (!(d.kick_speed >= 0)) throw cli::UsageError("--kick must not be negative");
+  if (!(d.kick_every > 0)) throw cli::UsageError("--kick-every must be positive");
   if (!(setup.disturbances.command_noise_deg >= 0)) throw cli::UsageError("--command-noise must not be negative");
   setup.run.simulation.solver = robot::solver_by_name(vm["solver"].as<std::string>());
   setup.model.contact.paw_contact = robot::paw_contact_by_name(vm["paw-contact"].as<std::string>());
