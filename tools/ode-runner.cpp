@@ -146,7 +146,8 @@ po::options_description own_options() {
   options.add_options()
     ("net", po::value<std::vector<std::string>>(), "trained Elman net (.net, - = stdin); repeat to compare several")
     ("controller", po::value<std::string>(),
-     "net, plugin, ellipse (the paper's teacher) or reflex (the closed-loop teacher; default: net with --net, "
+     "net, plugin, ellipse (the paper's teacher), reflex (the closed-loop teacher) or terrain (the reflex teacher "
+     "for uneven ground; default: net with --net, "
      "plugin with --plugin)")
     ("plugin", po::value<std::vector<std::string>>(),
      "a net exported by elman-export --format c --name NAME, compiled into NAME.so (repeatable)")
@@ -161,7 +162,7 @@ po::options_description own_options() {
      "write every visited state with the teacher's label as SNNS patterns, all walks in trial order, each up to "
      "a fall (DAgger with a net, DART with a teacher and --command-noise)")
     ("labels-from", po::value<std::string>()->default_value("ellipse"),
-     "the teacher that labels a net's walk: ellipse or reflex (a teacher's walk: itself)")
+     "the teacher that labels a net's walk: ellipse, reflex or terrain (a teacher's walk: itself)")
     ("beta", po::value<double>()->default_value(0),
      "with --label-patterns: probability per control step that the teacher's targets are executed instead of "
      "the net's (DAgger's mixture)")

@@ -55,7 +55,7 @@ void run(const cli::po::variables_map& vm) {
   control::WalkSetup setup = walk_options::setup(vm);
   setup.run.control_steps = n;
   const control::TrialSpec spec{control::controller_kind(vm["teacher"].as<std::string>()), -1, 0, setup.seed};
-  if (spec.kind == control::ControllerKind::Net) throw cli::UsageError("--teacher must be ellipse or reflex");
+  if (spec.kind == control::ControllerKind::Net) throw cli::UsageError("--teacher must be ellipse, reflex or terrain");
   control::TrialOptions options;
   options.threads = 1;
   options.record = vm.count("log-trajectory") > 0;
@@ -123,8 +123,8 @@ int main(int argc, char** argv) {
     ("input-noise", po::value<double>()->default_value(0),
      "Gaussian SD (deg) on the angles written as inputs (and, with --imu, deg and deg/s on the IMU's)")
     ("teacher", po::value<std::string>()->default_value("ellipse"),
-     "ellipse (the paper's, open loop) or reflex (closed loop: posture reflex and touchdown on contact, "
-     "--reflex-*; see ode-runner --help)")
+     "ellipse (the paper's, open loop), reflex (closed loop: posture reflex and touchdown on contact, "
+     "--reflex-*; see ode-runner --help) or terrain (the reflex teacher for uneven ground, --terrain-*)")
     ("imu", "patterns with 20 inputs: the body's roll, pitch and their rates after the bumpers");
   // clang-format on
   walk_options::add(options);

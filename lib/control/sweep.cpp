@@ -62,8 +62,9 @@ void Sweep::validate() const {
     for (const std::string& path : part.nets)
       if (path.empty() || path.find(' ') != std::string::npos)
         throw stats::TableError(file, part.line, "part " + part.name + ": a net path with a space or none", path);
-    if (part.controller != "net" && part.controller != "ellipse" && part.controller != "reflex")
-      throw stats::TableError(file, part.line, "no controller \"" + part.controller + "\" (net, ellipse or reflex)",
+    if (part.controller != "net" && !is_teacher_name(part.controller))
+      throw stats::TableError(file, part.line,
+                              "no controller \"" + part.controller + "\" (net, ellipse, reflex or terrain)",
                               part.controller);
     check(*this, part, request_of(part, {}));
   }

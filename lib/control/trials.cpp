@@ -15,6 +15,7 @@
 #include "lib/control/teacher_patterns.h"
 #include "lib/control/trajectory.h"
 #include "lib/robot/teacher.h"
+#include "lib/robot/terrain_teacher.h"
 
 namespace control {
 namespace {
@@ -44,9 +45,19 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
   run.divergence_ends_walk = options.divergence_ends_walk;
   robot::Teacher teacher(model, setup.teacher);
   run.start_pose = teacher.start_pose();
+  // The closed-loop teachers this trial walks or labels with.
+  auto needs = [&](ControllerKind kind) {
+    return spec.kind == kind || (options.label_patterns && options.labeller == kind);
+  };
   std::optional<robot::ReflexTeacher> reflex;
-  if (spec.kind == ControllerKind::Reflex || (options.label_patterns && options.labeller == ControllerKind::Reflex))
-    reflex.emplace(model, setup.teacher, setup.reflex);
+  if (needs(ControllerKind::Reflex)) reflex.emplace(model, setup.teacher, setup.reflex);
+  std::optional<robot::TerrainTeacher> terrain;
+  if (needs(ControllerKind::Terrain)) terrain.emplace(model, setup.teacher, setup.terrain_reflex);
+  auto teacher_of = [&](ControllerKind kind) -> robot::GaitController* {
+    if (kind == ControllerKind::Reflex) return &*reflex;
+    if (kind == ControllerKind::Terrain) return &*terrain;
+    return &teacher;
+  };
 
   std::unique_ptr<robot::GaitController> learner;
   robot::GaitController* expert = nullptr;  // the controller of a teacher trial, the labeller of a net's
@@ -57,10 +68,10 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
     learner = net_controller(setup, disturbances, model, gait_net, spec, options);
     layout = InputLayout::for_inputs(gait_net_inputs(gait_net), gait_net.name);
     if (options.label_patterns)
-      expert = options.labeller == ControllerKind::Reflex ? static_cast<robot::GaitController*>(&*reflex) : &teacher;
+      expert = teacher_of(options.labeller);
   } else {
     result.controller = teacher_name(spec.kind);
-    expert = spec.kind == ControllerKind::Reflex ? static_cast<robot::GaitController*>(&*reflex) : &teacher;
+    expert = teacher_of(spec.kind);
   }
 
   RolloutOptions rollout_options;
@@ -97,6 +108,7 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
     result.label_fall_time = patterns->fall_time();
   }
   if (spec.kind == ControllerKind::Reflex) result.ik = reflex->statistics();
+  if (spec.kind == ControllerKind::Terrain) result.ik = terrain->statistics();
   if (spec.kind == ControllerKind::Teacher) result.ik = teacher.statistics();
   return result;
 }
@@ -199,14 +211,18 @@ int gait_net_inputs(const GaitNet& gait_net) {
 ControllerKind controller_kind(const std::string& name) {
   if (name == "ellipse") return ControllerKind::Teacher;
   if (name == "reflex") return ControllerKind::Reflex;
+  if (name == "terrain") return ControllerKind::Terrain;
   if (name == "net") return ControllerKind::Net;
-  throw std::invalid_argument("no controller \"" + name + "\" (ellipse, reflex or net)");
+  throw std::invalid_argument("no controller \"" + name + "\" (ellipse, reflex, terrain or net)");
 }
+
+bool is_teacher_name(const std::string& name) { return name == "ellipse" || name == "reflex" || name == "terrain"; }
 
 const char* teacher_name(ControllerKind kind) {
   switch (kind) {
     case ControllerKind::Teacher: return "ellipse";
     case ControllerKind::Reflex: return "reflex";
+    case ControllerKind::Terrain: return "terrain";
     case ControllerKind::Net: break;
   }
   return "net";

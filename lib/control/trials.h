@@ -21,13 +21,17 @@
 
 namespace control {
 
-// The teachers are called "ellipse" (the paper's open-loop teacher) and
-// "reflex" (robot::ReflexTeacher, closed loop) in options and tables.
-enum class ControllerKind { Net, Teacher, Reflex };
-const char* teacher_name(ControllerKind kind);  // "ellipse", "reflex"; "net" for Net
-// The one reader of those names: "ellipse", "reflex" or "net"; throws
+// The teachers are called "ellipse" (the paper's open-loop teacher),
+// "reflex" (robot::ReflexTeacher, closed loop) and "terrain"
+// (robot::TerrainTeacher, the reflex teacher for uneven ground) in options
+// and tables.
+enum class ControllerKind { Net, Teacher, Reflex, Terrain };
+const char* teacher_name(ControllerKind kind);  // "ellipse", "reflex", "terrain"; "net" for Net
+// The one reader of those names: "ellipse", "reflex", "terrain" or "net"; throws
 // std::invalid_argument naming `name` otherwise.
 ControllerKind controller_kind(const std::string& name);
+// True for a teacher's name ("ellipse", "reflex", "terrain").
+bool is_teacher_name(const std::string& name);
 
 class NetPlugin;
 
@@ -61,7 +65,7 @@ struct TrialOptions {
   // time (never concurrently): a progress display, for instance.
   std::function<void(std::size_t done)> on_trial_done;
   // Imitation learning's data (TrialResult::patterns): every visited state
-  // with the label `labeller` (Teacher or Reflex) gives it, in a walk where
+  // with the label `labeller` (a teacher's kind) gives it, in a walk where
   // a net's own targets are executed except, with probability `beta` per
   // step, the labeller's (DAgger); a teacher's walk executes its own.
   bool label_patterns = false;

@@ -60,8 +60,8 @@ long WalkRequest::walks() const {
 
 void WalkRequest::validate() const {
   const std::string name = controller_name(*this);
-  if (name != "net" && name != "plugin" && name != "ellipse" && name != "reflex")
-    throw RequestError("no controller \"" + name + "\" (net, plugin, ellipse or reflex)");
+  if (name != "net" && name != "plugin" && !is_teacher_name(name))
+    throw RequestError("no controller \"" + name + "\" (net, plugin, ellipse, reflex or terrain)");
   if (name == "net" && nets.empty()) throw RequestError("a net controller needs net files");
   if (name == "plugin" && plugins.empty()) throw RequestError("a plugin controller needs plugin files");
   if (name != "net" && !nets.empty()) throw RequestError("net files walk only as the net controller, not " + name);
@@ -87,8 +87,8 @@ void WalkRequest::validate() const {
   if (!(setup.disturbances.sensor_noise_deg >= 0)) throw RequestError("the sensor noise must not be negative");
   if (!(setup.disturbances.imu_noise_deg >= 0)) throw RequestError("the IMU noise must not be negative");
   const ControllerKind kind = kind_of(*this);
-  if (!labeller.empty() && labeller != "ellipse" && labeller != "reflex")
-    throw RequestError("no labelling teacher \"" + labeller + "\" (ellipse or reflex)");
+  if (!labeller.empty() && !is_teacher_name(labeller))
+    throw RequestError("no labelling teacher \"" + labeller + "\" (ellipse, reflex or terrain)");
   if (kind != ControllerKind::Net && labeller_of(*this) != kind)
     throw RequestError("a teacher's walk is labelled by itself, not by " + labeller);
   if (!(beta >= 0 && beta <= 1)) throw RequestError("beta must be in [0, 1], not " + number(beta));

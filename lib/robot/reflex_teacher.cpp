@@ -8,10 +8,6 @@
 namespace robot {
 namespace {
 
-// Whole in stance, fading out to the top of the swing and back in for the
-// touchdown, so that the targets have no jump.
-double offset_weight(double phase) { return phase < 0.5 ? 1 : std::abs(phase - 0.75) / 0.25; }
-
 // Powell's warm start misses offset targets near the end of the stance by
 // up to 7 mm (measured); the closed form is exact wherever they go.
 IkOptions closed_form(IkOptions ik) {
@@ -20,6 +16,16 @@ IkOptions closed_form(IkOptions ik) {
 }
 
 }  // namespace
+
+double reflex_weight(double phase) { return phase < 0.5 ? 1 : std::abs(phase - 0.75) / 0.25; }
+
+double posture_offset(const ReflexOptions& reflex, const Imu& imu, int leg) {
+  const double roll = imu.roll + reflex.rate_time * imu.roll_rate;
+  const double pitch = imu.pitch + reflex.rate_time * imu.pitch_rate;
+  const double side = is_left(leg) ? 1 : -1, end = is_front(leg) ? 1 : -1;
+  return std::clamp(reflex.roll_gain * roll * side + reflex.pitch_gain * pitch * end, -reflex.max_offset,
+                    reflex.max_offset);
+}
 
 ReflexTeacher::ReflexTeacher(const RobotModel& model, const TeacherOptions& teacher, const ReflexOptions& reflex)
     : teacher_(teacher), reflex_(reflex), gait_(teacher.gait), ik_(model, closed_form(teacher.ik)) {
@@ -33,7 +39,7 @@ ReflexTeacher::ReflexTeacher(const RobotModel& model, const TeacherOptions& teac
       const double t = teacher.gait.period * i / samples;
       for (double dy : {-reflex.max_offset, reflex.max_offset}) {
         PawPoint p = gait_.paw_target(leg, t);
-        p.y += offset_weight(gait_.phase(leg, t)) * dy;
+        p.y += reflex_weight(gait_.phase(leg, t)) * dy;
         try {
           analytic_leg_ik(model, leg, p);
         } catch (const std::domain_error& e) {
@@ -47,16 +53,11 @@ ReflexTeacher::ReflexTeacher(const RobotModel& model, const TeacherOptions& teac
 
 Angles ReflexTeacher::targets(const Observation& obs) {
   const double t = obs.time;
-  const double roll = obs.imu.roll + reflex_.rate_time * obs.imu.roll_rate;
-  const double pitch = obs.imu.pitch + reflex_.rate_time * obs.imu.pitch_rate;
   std::array<PawPoint, kLegs> paws;
   for (int leg = 0; leg < kLegs; ++leg) {
     PawPoint p = gait_.paw_target(leg, t);
     const double phase = gait_.phase(leg, t);
-    const double weight = offset_weight(phase);
-    const double side = is_left(leg) ? 1 : -1, end = is_front(leg) ? 1 : -1;
-    const double dy = reflex_.roll_gain * roll * side + reflex_.pitch_gain * pitch * end;
-    p.y += weight * std::clamp(dy, -reflex_.max_offset, reflex_.max_offset);
+    p.y += reflex_weight(phase) * posture_offset(reflex_, obs.imu, leg);
     if (phase < 0.5) {
       touchdown_y_[leg].reset();
     } else if (reflex_.touchdown) {

@@ -34,6 +34,14 @@ struct ReflexOptions {
   bool touchdown = true;
 };
 
+// The posture reflex's paw height offset of `leg` (m, + = paw higher, the leg
+// shorter), before the swing's fading (reflex_weight) and without touchdown.
+double posture_offset(const ReflexOptions& reflex, const Imu& imu, int leg);
+// The share of the posture offset a leg at `phase` gets: whole in stance,
+// fading out to the top of the swing and back in for the touchdown, so that
+// the targets have no jump.
+double reflex_weight(double phase);
+
 class ReflexTeacher : public GaitController {
  public:
   // Throws std::invalid_argument when the gait, or the gait with the paws

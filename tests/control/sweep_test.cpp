@@ -74,7 +74,7 @@ TEST(Sweep, EachBadRowIsOneLineAtItsLine) {
   EXPECT_EQ(refusal(kHeader + good + good), "s.tsv:3: part 0001 twice (near \"0001\")");
   EXPECT_EQ(refusal(kHeader + "\tnone\tellipse\t\t1\t1\t120\tfile\n"), "s.tsv:2: a part without a name");
   EXPECT_EQ(refusal(kHeader + "0001\tnone\trobot\t\t1\t1\t120\tfile\n"),
-            "s.tsv:2: no controller \"robot\" (net, ellipse or reflex) (near \"robot\")");
+            "s.tsv:2: no controller \"robot\" (net, ellipse, reflex or terrain) (near \"robot\")");
 }
 
 // validate(): the walks as WalkRequest::validate bounds them, named by part.

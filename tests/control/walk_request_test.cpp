@@ -40,7 +40,7 @@ TEST(WalkRequest, TheDefaultsAreTheTeachersSingleWalk) {
 TEST(WalkRequest, ControllersAndTheirFiles) {
   WalkRequest r;
   r.controller = "robot";
-  EXPECT_EQ(refusal(r), "no controller \"robot\" (net, plugin, ellipse or reflex)");
+  EXPECT_EQ(refusal(r), "no controller \"robot\" (net, plugin, ellipse, reflex or terrain)");
   r.controller = "net";
   EXPECT_EQ(refusal(r), "a net controller needs net files");
   r = net_request();

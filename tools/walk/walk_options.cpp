@@ -64,6 +64,15 @@ const NumberOption kNumbers[] = {
   {"reflex-pitch-gain", "reflex teacher: stance paw height per body pitch (m/rad)", 1, [](WalkSetup& s) -> double& { return s.reflex.pitch_gain; }},
   {"reflex-rate-time", "reflex teacher: weight of roll and pitch rates (s)", 1, [](WalkSetup& s) -> double& { return s.reflex.rate_time; }},
   {"reflex-max-offset", "reflex teacher: largest stance paw offset (cm)", 100, [](WalkSetup& s) -> double& { return s.reflex.max_offset; }},
+  {"terrain-roll-gain", "terrain teacher: stance paw height per body roll (m/rad)", 1, [](WalkSetup& s) -> double& { return s.terrain_reflex.posture.roll_gain; }},
+  {"terrain-pitch-gain", "terrain teacher: stance paw height per body pitch, every leg (m/rad)", 1, [](WalkSetup& s) -> double& { return s.terrain_reflex.posture.pitch_gain; }},
+  {"terrain-max-offset", "terrain teacher: largest posture offset (cm)", 100, [](WalkSetup& s) -> double& { return s.terrain_reflex.posture.max_offset; }},
+  {"terrain-relax", "terrain teacher: share of the stance over which a touchdown height returns to the nominal one", 1, [](WalkSetup& s) -> double& { return s.terrain_reflex.relax; }},
+  {"terrain-step-down-speed", "terrain teacher: descent of a paw that found no floor at the end of its swing (cm/s)", 100, [](WalkSetup& s) -> double& { return s.terrain_reflex.step_down_speed; }},
+  {"terrain-max-step-down", "terrain teacher: its largest descent below the stance height (cm)", 100, [](WalkSetup& s) -> double& { return s.terrain_reflex.max_step_down; }},
+  {"terrain-swing-extra", "terrain teacher: added to the swing height at its top (cm)", 100, [](WalkSetup& s) -> double& { return s.terrain_reflex.swing_extra; }},
+  {"terrain-rear-pitch-gain", "terrain teacher: hind paws down per nose-up pitch (m/rad)", 1, [](WalkSetup& s) -> double& { return s.terrain_reflex.rear_pitch_gain; }},
+  {"terrain-rear-max-offset", "terrain teacher: largest hind-leg pitch offset (cm)", 100, [](WalkSetup& s) -> double& { return s.terrain_reflex.rear_max_offset; }},
 };
 
 const CountOption kCounts[] = {
