@@ -100,6 +100,7 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
   if (film) watching.push_back(&*film);
   robot::ObserverList observers(watching);
   result.summary = robot::run_walk(model, run, walking, &observers);
+  result.crossing_distance = crossing_distance(run.simulation.terrain, model, setup.teacher.gait);
   result.phase_rms = phase_aligned_rms(cycle, recorder.targets());
   if (options.record) result.trajectory = recorder.text();
   if (film) result.filmstrip = film->text();
@@ -247,11 +248,27 @@ bool TrialResult::walks() const {
   return !summary.fell && summary.distance >= kWalkFraction * *reference_distance;
 }
 
+std::optional<bool> TrialResult::crossed() const {
+  if (!crossing_distance) return std::nullopt;
+  return !summary.fell && summary.distance >= *crossing_distance;
+}
+
+double rear_reach(const robot::RobotModel& model, const robot::GaitOptions& gait) {
+  return model.hip_x + gait.x0 + gait.length / 2 + model.paw.x / 2;
+}
+
+std::optional<double> crossing_distance(const robot::Terrain& terrain, const robot::RobotModel& model,
+                                        const robot::GaitOptions& gait) {
+  const std::optional<double> end = robot::flight_end(terrain);
+  if (!end) return std::nullopt;
+  return *end + rear_reach(model, gait);
+}
+
 std::string trials_tsv_header() {
   std::string header = robot::summary_tsv_header();
   header.pop_back();  // its newline
   return header + "\tcontroller\ttrial\tseed\tpush_time_s\tphase_rms_hip_deg\tphase_rms_knee_deg\t"
-                  "phase_rms_ankle_deg\tphase_rms_all_deg\twalks\treference_distance_m\n";
+                  "phase_rms_ankle_deg\tphase_rms_all_deg\twalks\treference_distance_m\tcrossed\n";
 }
 
 std::string trials_tsv_row(const TrialResult& r) {
@@ -260,10 +277,11 @@ std::string trials_tsv_row(const TrialResult& r) {
   char tail[512];
   char push[32] = "NA";
   if (r.push_time >= 0) std::snprintf(push, sizeof push, "%.3f", r.push_time);
-  std::snprintf(tail, sizeof tail, "\t%s\t%d\t%llu\t%s\t%.3f\t%.3f\t%.3f\t%.3f\t%d\t%.4f\n", r.controller.c_str(),
+  const std::optional<bool> crossed = r.crossed();
+  std::snprintf(tail, sizeof tail, "\t%s\t%d\t%llu\t%s\t%.3f\t%.3f\t%.3f\t%.3f\t%d\t%.4f\t%s\n", r.controller.c_str(),
                 r.spec.trial + 1, static_cast<unsigned long long>(r.spec.seed), push, r.phase_rms.joint_deg[0],
                 r.phase_rms.joint_deg[1], r.phase_rms.joint_deg[2], r.phase_rms.all_deg, r.walks() ? 1 : 0,
-                r.reference_distance.value_or(0));
+                r.reference_distance.value_or(0), crossed ? (*crossed ? "1" : "0") : "NA");
   return row + tail;
 }
 

@@ -17,6 +17,7 @@
 #include "lib/control/walk_setup.h"
 #include "lib/nets/network.h"
 #include "lib/robot/teacher.h"
+#include "lib/robot/terrain.h"
 #include "lib/robot/walk_metrics.h"
 
 namespace control {
@@ -101,11 +102,27 @@ struct TrialResult {
   // Did not fall and covered at least kWalkFraction of the reference
   // distance; throws std::logic_error for a result without its reference.
   bool walks() const;
+  // How far the body centre must get for the whole robot to be past the
+  // trial's stairs or ramp (crossing_distance); nullopt on a terrain without.
+  std::optional<double> crossing_distance;
+  // Over the flight and back on the floor: did not fall and covered the
+  // crossing distance; nullopt without a flight.
+  std::optional<bool> crossed() const;
 };
 
 // What counts as walking: no fall and at least this share of the distance the
 // teacher covers undisturbed under the same robot and gait options.
 constexpr double kWalkFraction = 0.9;
+
+// How far the rear paws trail the body centre at most: the rear hip's
+// offset plus the stance's rearmost paw point plus half a paw (m; 0.35 with
+// the defaults).
+double rear_reach(const robot::RobotModel& model, const robot::GaitOptions& gait);
+// The flight's end (robot::flight_end) plus the rear reach: the body centre's
+// distance at which the robot has walked over the whole flight; nullopt for
+// a terrain without stairs or a ramp.
+std::optional<double> crossing_distance(const robot::Terrain& terrain, const robot::RobotModel& model,
+                                        const robot::GaitOptions& gait);
 
 // The label patterns of all results in order, as one pattern set of
 // `inputs` input units and 12 outputs.
@@ -126,7 +143,8 @@ std::vector<TrialResult> run_trials(const WalkSetup& setup, const std::vector<Ga
 std::vector<robot::Angles> teacher_cycle(const WalkSetup& setup);
 
 // TSV: the columns of ode-teacher --summary, then controller, trial, seed,
-// push time, the phase-aligned RMS, walks (0/1) and the reference distance.
+// push time, the phase-aligned RMS, walks (0/1), the reference distance and
+// crossed (1, 0, or NA on a terrain without a flight).
 std::string trials_tsv_header();
 std::string trials_tsv_row(const TrialResult& result);
 

@@ -130,7 +130,9 @@ std::string walks_description() {
          "Summary: TSV, one row per trial: the columns of the teacher's walk summary,\n"
          "then controller, trial, seed, push_time_s, phase_rms_*_deg (the net's\n"
          "targets against the teacher's, each gait period compared at its best\n"
-         "phase), walks (0/1) and reference_distance_m.\n"
+         "phase), walks (0/1), reference_distance_m and crossed (1 when the walk did\n"
+         "not fall and the whole robot got past the stairs or ramp, else 0; NA\n"
+         "without either).\n"
          "Record: TSV per control step, documented in lib/control/trajectory.h:\n"
          "t_s, body x/y/z and roll/pitch/yaw, each link's centre and quaternion,\n"
          "measured and target angles (deg), bumpers.\n";
