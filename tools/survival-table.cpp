@@ -19,10 +19,13 @@ const char* kDetails =
     "pooled), such as sweep-merge writes: a header row, then one row\n"
     "per walk in any order. It needs the columns condition (the disturbance, e.g. \"push 7 N s\"),\n"
     "column (the method), fell (0/1), walks (0/1) and distance_m; others are\n"
-    "ignored. A walk survived when fell is 0 and walked when walks is 1.\n"
+    "ignored. A walk survived when fell is 0 and walked when walks is 1. An\n"
+    "optional column crossed (1, 0, or NA on a terrain without stairs or a\n"
+    "ramp) counts the walks that crossed their flight.\n"
     "\n"
     "--tsv: one row per method and disturbance with walks, columns method,\n"
-    "disturbance, trials, survived, walked, mean_distance_m (%.3f); methods in\n"
+    "disturbance, trials, survived, walked, mean_distance_m (%.3f), and when\n"
+    "some walks have a flight crossed (the count; NA where they have none); methods in\n"
     "the order of --methods (default: of first appearance), disturbances in the\n"
     "order of first appearance. --methods also leaves out the methods it does\n"
     "not name.\n"
@@ -35,7 +38,9 @@ const char* kDetails =
     "method survives more often than the baseline\" (the upper tail of the\n"
     "hypergeometric distribution given the 2x2 table's margins). Each\n"
     "--also-against NAME adds such a table against NAME. A method without walks\n"
-    "in a disturbance gets \"\u2014\".\n"
+    "in a disturbance gets \"\u2014\". Where walks have a flight, a section\n"
+    "Crossing the flight follows: \"C/N (lo\u2013hi %)\" crossed per method and\n"
+    "disturbance with a flight, and the same Fisher tables of crossing.\n"
     "\n"
     "--counts-md: Table 1's counts alone, \"S/N (W/N), D m\", under a caption\n"
     "naming --duration and --trials and over an optional --note.\n"
@@ -55,8 +60,23 @@ const char* kDetails =
     "to the goal: fewest parts missed, then the smallest largest p-value in the\n"
     "goal's disturbances.\n"
     "\n"
+    "The goal as requirements instead (not with --goal), judging the same methods:\n"
+    "  --require \"crossed:stairs 4 cm>=36\"  at least 36 walks crossed there\n"
+    "      (\"survived:D>=N\": survived; repeatable, a requirement each);\n"
+    "  --at-least-as NAME  survived at least as often as NAME in every\n"
+    "      disturbance, and crossed at least as often where there is a flight;\n"
+    "  --significant N --significant-in \"D1,D2,...\"  one-sided Fisher p < 0.05\n"
+    "      against the baseline and every --also-against method (all of them)\n"
+    "      in at least N of the disturbances, by crossed where there is a flight,\n"
+    "      else by survived;\n"
+    "  --pace F  mean distance in \"none\" at least F x the baseline's.\n"
+    "The section Goal lists per method each requirement met or missed with its\n"
+    "numbers, and names the best method: the most requirements met, then the\n"
+    "fewest falls over all disturbances.\n"
+    "\n"
     "Bad input is one line \"FILE:LINE: what is wrong (near \"text\")\" on stderr\n"
-    "(a missing column, fell or walks not 0/1, distance_m not a number, a row\n"
+    "(a missing column, fell or walks not 0/1, crossed not 0/1/NA, distance_m\n"
+    "not a number, a row\n"
     "with another number of fields than the header) and exit status 1; nothing\n"
     "is written then. An output file is replaced atomically (\"-\": stdout).\n";
 
@@ -84,7 +104,11 @@ void run(const po::variables_map& vm) {
     throw cli::UsageError("nothing to write: give --tsv FILE, --md FILE or --counts-md FILE");
   if ((!tsv.empty() && (tsv == md || tsv == counts)) || (!md.empty() && md == counts))
     throw cli::UsageError("two outputs name the same file");
-  if (vm.count("goal") && md.empty()) throw cli::UsageError("--goal is a section of the Markdown: give --md FILE");
+  for (const char* goal : {"goal", "require", "at-least-as", "significant", "pace"})
+    if (vm.count(goal) && md.empty())
+      throw cli::UsageError(std::string("--") + goal + " is a part of the Markdown's Goal section: give --md FILE");
+  if (vm.count("significant") != vm.count("significant-in"))
+    throw cli::UsageError("--significant N and --significant-in LIST come together");
   if (!counts.empty() && !(vm.count("duration") && vm.count("trials")))
     throw cli::UsageError("--counts-md needs --duration and --trials for its caption");
   stats::TableOptions options;
@@ -94,6 +118,19 @@ void run(const po::variables_map& vm) {
   options.baseline = vm["baseline"].as<std::string>();
   options.also_against = strings(vm, "also-against");
   if (vm.count("goal")) options.goal = option_value("goal", [&] { return stats::parse_list(text(vm, "goal")); });
+  stats::GoalOptions& goal = options.requirements;
+  for (const std::string& r : strings(vm, "require"))
+    goal.require.push_back(option_value("require", [&] { return stats::parse_requirement(r); }));
+  goal.at_least_as = text(vm, "at-least-as");
+  if (vm.count("significant")) {
+    goal.significant = vm["significant"].as<int>();
+    if (goal.significant < 1) throw cli::UsageError("--significant: at least 1 disturbance");
+    goal.significant_in = option_value("significant-in", [&] { return stats::parse_list(text(vm, "significant-in")); });
+  }
+  if (vm.count("pace")) {
+    goal.pace = vm["pace"].as<double>();
+    if (!(*goal.pace > 0 && *goal.pace <= 1)) throw cli::UsageError("--pace: a share of the baseline's distance, in (0, 1]");
+  }
   std::vector<std::string> agreement;
   if (vm.count("agreement")) agreement = option_value("agreement", [&] { return stats::parse_list(text(vm, "agreement")); });
   if (vm.count("agreement") && (agreement.size() != 2 || tsv.empty()))
@@ -141,6 +178,15 @@ int main(int argc, char** argv) {
        "one more Fisher table, every other method against NAME (repeatable)")
       ("goal", po::value<std::string>()->value_name("LIST"),
        "add the Goal section, its Fisher part in these disturbances (\"D1,D2\")")
+      ("require", po::value<std::vector<std::string>>()->composing()->value_name("MEASURE:D>=N"),
+       "a goal requirement: at least N walks survived (or crossed) in disturbance D (repeatable)")
+      ("at-least-as", po::value<std::string>()->value_name("NAME"),
+       "a goal requirement: survive (and cross) at least as often as NAME in every disturbance")
+      ("significant", po::value<int>()->value_name("N"),
+       "a goal requirement: p < 0.05 against the baseline and the --also-against methods in N of --significant-in")
+      ("significant-in", po::value<std::string>()->value_name("LIST"), "--significant's disturbances (\"D1,D2\")")
+      ("pace", po::value<double>()->value_name("F"),
+       "a goal requirement: undisturbed mean distance at least F x the baseline's")
       ("counts-md", po::value<std::string>()->value_name("FILE"),
        "write the counts alone as one Markdown table (robustness.sh's; '-': stdout)")
       ("duration", po::value<double>()->value_name("S"), "--counts-md's caption: the walks' gait seconds")

@@ -24,8 +24,29 @@ std::string format(const char* pattern, double value) {
   return text;
 }
 
-std::string fraction(const Counts& c) { return std::to_string(c.survived) + "/" + std::to_string(c.trials); }
+int count(const Counts& c, Measure m) { return m == Measure::Crossed ? c.crossed : c.survived; }
+std::string fraction(const Counts& c, Measure m = Measure::Survived) {
+  return std::to_string(count(c, m)) + "/" + std::to_string(c.trials);
+}
 double mean_distance(const Counts& c) { return c.distance_sum / c.trials; }
+int falls(const Counts& c) { return c.trials - c.survived; }
+const char* measure_name(Measure m) { return m == Measure::Crossed ? "crossed" : "survived"; }
+// The measure of a column: crossing where there is a flight to cross.
+Measure column_measure(const Walks& walks, const std::string& disturbance) {
+  return walks.has_flight(disturbance) ? Measure::Crossed : Measure::Survived;
+}
+// a's rate of m below b's (cross-multiplied: columns of other sizes compare fairly).
+bool lower_rate(const Counts& a, const Counts& b, Measure m) {
+  return static_cast<long>(count(a, m)) * b.trials < static_cast<long>(count(b, m)) * a.trials;
+}
+double fisher(const Counts& a, const Counts& b, Measure m) {
+  return fisher_greater(count(a, m), a.trials, count(b, m), b.trials);
+}
+std::string join(const std::vector<std::string>& items, const std::string& separator) {
+  std::string out;
+  for (size_t i = 0; i < items.size(); ++i) out += (i ? separator : "") + items[i];
+  return out;
+}
 
 // "|" would end a Markdown table cell.
 std::string cell_text(const std::string& text) {
@@ -79,17 +100,58 @@ class Report {
     for (const std::string& d : options.goal)
       if (!contains(walks.disturbances, d))
         throw std::invalid_argument("the goal's disturbance \"" + d + "\" has no walks");
+    check_requirements();
   }
 
   std::string text() const {
     std::string out = survival_section();
-    out += fisher_section(options_.baseline);
-    for (const std::string& other : options_.also_against) out += fisher_section(other);
+    out += fisher_section(options_.baseline, Measure::Survived);
+    for (const std::string& other : options_.also_against) out += fisher_section(other, Measure::Survived);
+    if (!flights().empty()) {
+      out += crossing_section();
+      out += fisher_section(options_.baseline, Measure::Crossed);
+      for (const std::string& other : options_.also_against) out += fisher_section(other, Measure::Crossed);
+    }
     if (!options_.goal.empty()) out += goal_section();
+    if (!options_.requirements.empty()) out += requirements_section();
     return out;
   }
 
  private:
+  void check_requirements() const {
+    const GoalOptions& g = options_.requirements;
+    if (g.empty()) return;
+    if (!options_.goal.empty())
+      throw std::invalid_argument("the goal is either --goal's or the requirements (--require, ...), not both");
+    auto require_walks = [&](const std::string& d, const std::string& role) {
+      if (!contains(walks_.disturbances, d))
+        throw std::invalid_argument(role + " \"" + d + "\" has no walks");
+    };
+    for (const Requirement& r : g.require) {
+      require_walks(r.disturbance, "the requirement's disturbance");
+      if (r.measure == Measure::Crossed && !walks_.has_flight(r.disturbance))
+        throw std::invalid_argument("the requirement's disturbance \"" + r.disturbance + "\" has no flight to cross");
+    }
+    if (!g.at_least_as.empty() && !contains(methods_, g.at_least_as))
+      throw std::invalid_argument("the method to match \"" + g.at_least_as + "\" is not one of the methods shown");
+    for (const std::string& d : g.significant_in) require_walks(d, "the disturbance to be significant in");
+    if (g.significant < 0 || g.significant > static_cast<int>(g.significant_in.size()))
+      throw std::invalid_argument("significant in " + std::to_string(g.significant) + " of " +
+                                  std::to_string(g.significant_in.size()) + " disturbances");
+    if (g.pace) {
+      if (!(*g.pace > 0 && *g.pace <= 1)) throw std::invalid_argument("the pace share must be in (0, 1]");
+      require_walks("none", "the pace's disturbance");
+    }
+  }
+
+  // The disturbances with a flight, in order.
+  std::vector<std::string> flights() const {
+    std::vector<std::string> list;
+    for (const std::string& d : walks_.disturbances)
+      if (walks_.has_flight(d)) list.push_back(d);
+    return list;
+  }
+
   std::string label(const std::string& method) const {
     const auto it = options_.labels.find(method);
     return it == options_.labels.end() ? method : it->second;
@@ -131,29 +193,202 @@ class Report {
     return out;
   }
 
-  std::string fisher_section(const std::string& against) const {
+  std::string fisher_section(const std::string& against, Measure measure) const {
     const std::string name = cell_text(label(against));
-    std::string out = "\n## Surviving more often than " + name +
+    const bool crossing = measure == Measure::Crossed;
+    std::string out = std::string("\n## ") + (crossing ? "Crossing" : "Surviving") + " more often than " + name +
                       "\n\n"
-                      "One-sided Fisher exact test: the p-value of \"the method survives more often than " +
-                      name + "\" per disturbance, in bold below 0.05.\n\n";
+                      "One-sided Fisher exact test: the p-value of \"the method " +
+                      (crossing ? "crosses" : "survives") + " more often than " + name +
+                      "\" per disturbance, in bold below 0.05.\n\n";
     const std::vector<std::string> list = others(against);
     out += table_head("disturbance", labels(list));
-    for (const std::string& d : walks_.disturbances) {
+    for (const std::string& d : crossing ? flights() : walks_.disturbances) {
       out += "| " + cell_text(d) + " |";
       const Counts* base = walks_.find(against, d);
       for (const std::string& m : list) {
         const Counts* c = walks_.find(m, d);
-        if (!c || !base) {
+        if (!c || !base || (crossing && !(c->has_flight && base->has_flight))) {
           out += std::string(" ") + kDash + " |";
           continue;
         }
-        const double p = fisher_greater(c->survived, c->trials, base->survived, base->trials);
+        const double p = fisher(*c, *base, measure);
         const std::string text = format("%.3g", p);
         out += " " + (p < kLevel ? "**" + text + "**" : text) + " |";
       }
       out += "\n";
     }
+    return out;
+  }
+
+  static std::string crossing_cell(const Counts* c) {
+    if (!c || !c->has_flight) return kDash;
+    const Interval ci = wilson_interval(c->crossed, c->trials);
+    return fraction(*c, Measure::Crossed) + " (" + std::to_string(std::lround(100 * ci.lo)) + "\u2013" +
+           std::to_string(std::lround(100 * ci.hi)) + " %)";
+  }
+
+  std::string crossing_section() const {
+    std::string out =
+        "\n## Crossing the flight\n\n"
+        "Each cell: the walks that crossed the stairs or ramp (no fall, and the body centre past the flight's end "
+        "by the rear paws' trail, so the whole robot is back on the floor) of all, and the 95 % Wilson score "
+        "interval of the crossing rate in whole percent.\n\n";
+    out += table_head("disturbance", labels(methods_));
+    for (const std::string& d : flights()) {
+      out += "| " + cell_text(d) + " |";
+      for (const std::string& m : methods_) out += " " + crossing_cell(walks_.find(m, d)) + " |";
+      out += "\n";
+    }
+    return out;
+  }
+
+  // The methods the requirements judge and test against.
+  bool judged(const std::string& method) const {
+    return method != options_.baseline && !contains(options_.also_against, method);
+  }
+  std::vector<std::string> teachers() const {
+    std::vector<std::string> list{options_.baseline};
+    list.insert(list.end(), options_.also_against.begin(), options_.also_against.end());
+    return list;
+  }
+
+  struct Check {
+    bool met = false;
+    std::string text;  // the requirement and its numbers
+  };
+
+  Check require_check(const std::string& method, const Requirement& r) const {
+    const Counts* c = walks_.find(method, r.disturbance);
+    Check check;
+    check.text = std::string(measure_name(r.measure)) + " in " + r.disturbance + " at least " +
+                 std::to_string(r.at_least) + " times: ";
+    if (!c || (r.measure == Measure::Crossed && !c->has_flight)) {
+      check.text += "no walks over it";
+      return check;
+    }
+    check.met = count(*c, r.measure) >= r.at_least;
+    const Interval ci = wilson_interval(count(*c, r.measure), c->trials);
+    check.text += fraction(*c, r.measure) + " (" + std::to_string(std::lround(100 * ci.lo)) + "\u2013" +
+                  std::to_string(std::lround(100 * ci.hi)) + " %)";
+    return check;
+  }
+
+  Check at_least_as_check(const std::string& method) const {
+    const std::string& other = options_.requirements.at_least_as;
+    std::vector<std::string> lower, unchecked;
+    for (const std::string& d : walks_.disturbances) {
+      const Counts* c = walks_.find(method, d);
+      const Counts* o = walks_.find(other, d);
+      if (!c || !o) {
+        unchecked.push_back(d);
+        continue;
+      }
+      for (Measure m : {Measure::Survived, Measure::Crossed}) {
+        if (m == Measure::Crossed && !(c->has_flight && o->has_flight)) continue;
+        if (lower_rate(*c, *o, m))
+          lower.push_back(std::string(measure_name(m)) + " in " + d + " " + fraction(*c, m) + " vs " + fraction(*o, m));
+      }
+    }
+    Check check;
+    check.met = lower.empty();
+    check.text = "at least as often as " + label(other) + " in every disturbance (survived, and crossed over a "
+                 "flight): " + (lower.empty() ? "so" : "less often: " + join(lower, ", "));
+    if (!unchecked.empty()) check.text += "; not checked (no walks of one): " + join(unchecked, ", ");
+    return check;
+  }
+
+  Check significant_check(const std::string& method) const {
+    const GoalOptions& g = options_.requirements;
+    std::vector<std::string> names, yes, no;
+    for (const std::string& t : teachers()) names.push_back(label(t));
+    for (const std::string& d : g.significant_in) {
+      const Measure m = column_measure(walks_, d);
+      const Counts* c = walks_.find(method, d);
+      std::vector<std::string> ps;
+      bool all = c != nullptr && (m == Measure::Survived || c->has_flight);
+      for (const std::string& t : teachers()) {
+        const Counts* base = walks_.find(t, d);
+        if (!c || !base || (m == Measure::Crossed && !(c->has_flight && base->has_flight))) {
+          ps.push_back(std::string("no walks of ") + (c ? label(t) : label(method)));
+          all = false;
+          continue;
+        }
+        const double p = fisher(*c, *base, m);
+        ps.push_back(format("%.3g", p));
+        all = all && p < kLevel;
+      }
+      const std::string text = d + " (" + measure_name(m) + (c ? " " + fraction(*c, m) : "") + ", p " +
+                               join(ps, ", ") + ")";
+      (all ? yes : no).push_back(text);
+    }
+    Check check;
+    check.met = static_cast<int>(yes.size()) >= g.significant;
+    check.text = "more often than " + join(names, " and ") + " with one-sided Fisher p < 0.05 in at least " +
+                 std::to_string(g.significant) + " of " + join(g.significant_in, ", ") + ": " +
+                 std::to_string(yes.size()) + (yes.empty() ? "" : ", " + join(yes, "; ")) +
+                 (no.empty() ? "" : "; not in " + join(no, "; "));
+    return check;
+  }
+
+  Check pace_check(const std::string& method) const {
+    const double share = *options_.requirements.pace;
+    const Counts* c = walks_.find(method, "none");
+    const Counts* base = walks_.find(options_.baseline, "none");
+    Check check;
+    check.text = "undisturbed pace at least " + format("%g", share) + " \u00d7 " + label(options_.baseline) + "'s: ";
+    if (!c || !base) {
+      check.text += std::string("no walks of ") + (c ? label(options_.baseline) : label(method)) + " in none";
+      return check;
+    }
+    check.met = mean_distance(*c) >= share * mean_distance(*base);
+    check.text += format("%.2f", mean_distance(*c)) + " m in none vs " + format("%g", share) + " \u00d7 " +
+                  format("%.2f", mean_distance(*base)) + " m = " + format("%.2f", share * mean_distance(*base)) + " m";
+    return check;
+  }
+
+  std::vector<Check> checks(const std::string& method) const {
+    const GoalOptions& g = options_.requirements;
+    std::vector<Check> list;
+    for (const Requirement& r : g.require) list.push_back(require_check(method, r));
+    if (!g.at_least_as.empty()) list.push_back(at_least_as_check(method));
+    if (g.significant > 0) list.push_back(significant_check(method));
+    if (g.pace) list.push_back(pace_check(method));
+    return list;
+  }
+
+  std::string requirements_section() const {
+    std::string out =
+        "\n## Goal\n\nEach method but " + join(labels(teachers()), " and ") +
+        " against the goal's requirements, each met or missed with its numbers (counts of walks; Wilson "
+        "intervals as above). The best method meets the most requirements; of equals, the one that fell least "
+        "often over all disturbances.\n\n";
+    std::string best;
+    int best_met = -1, best_falls = 0, requirements = 0;
+    for (const std::string& m : methods_) {
+      if (!judged(m)) continue;
+      const std::vector<Check> list = checks(m);
+      requirements = static_cast<int>(list.size());
+      int met = 0, fell = 0, walks = 0;
+      for (const Check& c : list) met += c.met;
+      for (const std::string& d : walks_.disturbances)
+        if (const Counts* c = walks_.find(m, d)) {
+          fell += falls(*c);
+          walks += c->trials;
+        }
+      out += "- " + label(m) + ": meets " + std::to_string(met) + " of " + std::to_string(list.size()) +
+             " requirements; fell in " + std::to_string(fell) + " of " + std::to_string(walks) + " walks\n";
+      for (const Check& c : list) out += std::string("  - ") + (c.met ? "met" : "missed") + ": " + c.text + "\n";
+      if (met > best_met || (met == best_met && fell < best_falls)) {
+        best = m;
+        best_met = met;
+        best_falls = fell;
+      }
+    }
+    if (best.empty()) return out + "No method other than " + join(labels(teachers()), " and ") + " to judge.\n";
+    out += "\nBest method: " + label(best) + " (meets " + std::to_string(best_met) + " of " +
+           std::to_string(requirements) + " requirements, " + std::to_string(best_falls) + " falls)" +
+           (best_met == requirements ? ": it reaches the goal.\n" : ": the goal is not reached.\n");
     return out;
   }
 
@@ -259,6 +494,12 @@ class Report {
 
 }  // namespace
 
+bool Walks::has_flight(const std::string& disturbance) const {
+  for (const std::string& m : methods)
+    if (const Counts* c = find(m, disturbance); c && c->has_flight) return true;
+  return false;
+}
+
 const Counts* Walks::find(const std::string& method, const std::string& disturbance) const {
   const auto it = cells.find({method, disturbance});
   return it == cells.end() ? nullptr : &it->second;
@@ -273,6 +514,9 @@ Walks read_walks(const Table& table) {
 void add_walks(const Table& table, Walks& walks) {
   size_t index[5];
   for (int k = 0; k < 5; ++k) index[k] = table.column(kRequired[k]);
+  // Without the column (tables from before it), no walk has a flight.
+  const std::optional<size_t> crossed_index =
+      table.has_column("crossed") ? std::optional<size_t>(table.column("crossed")) : std::nullopt;
   if (table.rows() == 0) throw TableError(table.file(), 1, "a header and no walks");
   for (size_t r = 0; r < table.rows(); ++r) {
     const int line = table.line(r);
@@ -293,9 +537,20 @@ void add_walks(const Table& table, Walks& walks) {
     const double distance = std::strtod(distance_text.c_str(), &end);
     if (distance_text.empty() || end != distance_text.c_str() + distance_text.size() || !std::isfinite(distance))
       throw TableError(table.file(), line, "distance_m is not a number", distance_text);
+    const std::string crossed = crossed_index ? fields[*crossed_index] : "NA";
+    if (crossed != "0" && crossed != "1" && crossed != "NA")
+      throw TableError(table.file(), line, "crossed must be 0, 1 or NA", crossed);
+    if (crossed == "1" && fell) throw TableError(table.file(), line, "crossed is 1 for a walk that fell", crossed);
+    const auto cell = walks.cells.find({method, condition});
+    if (cell != walks.cells.end() && cell->second.has_flight != (crossed != "NA"))
+      throw TableError(table.file(), line,
+                       "crossed is NA in some walks of " + method + " in " + condition + " and not in others",
+                       crossed);
     if (!contains(walks.methods, method)) walks.methods.push_back(method);
     if (!contains(walks.disturbances, condition)) walks.disturbances.push_back(condition);
     Counts& c = walks.cells[{method, condition}];
+    c.has_flight = crossed != "NA";
+    c.crossed += crossed == "1";
     ++c.trials;
     c.survived += !fell;
     c.walked += walked;
@@ -313,6 +568,23 @@ std::vector<std::string> parse_list(const std::string& text) {
   return items;
 }
 
+Requirement parse_requirement(const std::string& text) {
+  const auto bad = [&] {
+    return std::invalid_argument("a requirement is survived:DISTURBANCE>=N or crossed:DISTURBANCE>=N, not \"" +
+                                 text + "\"");
+  };
+  const size_t colon = text.find(':'), at = text.rfind(">=");
+  if (colon == std::string::npos || at == std::string::npos || at <= colon + 1) throw bad();
+  Requirement r;
+  const std::string measure = text.substr(0, colon), number = text.substr(at + 2);
+  if (measure == "crossed") r.measure = Measure::Crossed;
+  else if (measure != "survived") throw bad();
+  r.disturbance = text.substr(colon + 1, at - colon - 1);
+  if (number.empty() || number.size() > 6 || number.find_first_not_of("0123456789") != std::string::npos) throw bad();
+  r.at_least = std::stoi(number);
+  return r;
+}
+
 std::pair<std::string, std::string> parse_label(const std::string& text) {
   const size_t equals = text.find('=');
   if (equals == std::string::npos || equals == 0 || equals + 1 == text.size())
@@ -321,12 +593,19 @@ std::pair<std::string, std::string> parse_label(const std::string& text) {
 }
 
 std::string survival_tsv(const Walks& walks, const TableOptions& options) {
-  std::string out = "method\tdisturbance\ttrials\tsurvived\twalked\tmean_distance_m\n";
-  for (const std::string& m : shown_methods(walks, options))
+  const std::vector<std::string> methods = shown_methods(walks, options);
+  bool crossing = false;
+  for (const std::string& m : methods)
+    for (const std::string& d : walks.disturbances)
+      if (const Counts* c = walks.find(m, d)) crossing = crossing || c->has_flight;
+  std::string out = std::string("method\tdisturbance\ttrials\tsurvived\twalked\tmean_distance_m") +
+                    (crossing ? "\tcrossed\n" : "\n");
+  for (const std::string& m : methods)
     for (const std::string& d : walks.disturbances)
       if (const Counts* c = walks.find(m, d))
         out += m + "\t" + d + "\t" + std::to_string(c->trials) + "\t" + std::to_string(c->survived) + "\t" +
-               std::to_string(c->walked) + "\t" + format("%.3f", mean_distance(*c)) + "\n";
+               std::to_string(c->walked) + "\t" + format("%.3f", mean_distance(*c)) +
+               (crossing ? "\t" + (c->has_flight ? std::to_string(c->crossed) : std::string("NA")) : "") + "\n";
   return out;
 }
 
@@ -361,7 +640,8 @@ std::string counts_markdown(const Walks& walks, const TableOptions& options, con
         continue;
       }
       out += " " + fraction(*c) + " (" + std::to_string(c->walked) + "/" + std::to_string(c->trials) + "), " +
-             format("%.1f", mean_distance(*c)) + " m |";
+             format("%.1f", mean_distance(*c)) + " m" +
+             (c->has_flight ? ", " + fraction(*c, Measure::Crossed) + " crossed" : "") + " |";
     }
     out += "\n";
   }
