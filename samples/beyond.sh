@@ -27,23 +27,9 @@
 set -euo pipefail
 
 here=$(cd "$(dirname "$0")" && pwd)
-build=build out=out-beyond reduced=0
-positional=()
-for a in "$@"; do
-  case $a in
-    --reduced) reduced=1 ;;
-    -h|--help) sed -n '2,26p' "$0"; exit 0 ;;
-    -*) echo "beyond.sh: unknown option $a" >&2; exit 1 ;;
-    *) positional+=("$a") ;;
-  esac
-done
-[ ${#positional[@]} -ge 1 ] && build=${positional[0]}
-[ ${#positional[@]} -ge 2 ] && out=${positional[1]}
-tools=$(cd "$build/tools" && pwd)
-for t in ode-teacher elman-net elman-train ode-runner snns-fmt survival-table sweep-merge; do
-  [ -x "$tools/$t" ] || { echo "beyond.sh: $tools/$t is missing: build first" >&2; exit 1; }
-done
-command -v parallel > /dev/null || { echo "beyond.sh: GNU parallel is missing (Debian package parallel)" >&2; exit 1; }
+# shellcheck source=samples/lib/imitation.sh
+. "$here/lib/imitation.sh"
+sample_args beyond.sh out-beyond "$@"
 
 # The paper's training protocol (as samples/paper.sh), and this experiment's.
 patterns=6000 split=3000 cycles=1000 test_interval=10 save_every=100 seeds="1 2 3 4 5"
@@ -64,23 +50,16 @@ command_noise=2
 dart_push="--push 5 --push-every 8"   # a 5 N s push in every 8 s, direction drawn
 dart_floor="--floor-roughness 0.005"
 select_conditions=("push 7 N s" "rough floor 5 mm")  # ode-runner --list-conditions
+# DART's walks and DAgger's (lib/imitation.sh): name, seed (DAgger's round r
+# adds 10 r), flags.
+dart_text=$'push\t101\t'"$dart_push"$'\nfloor\t111\t'"$dart_floor"
+dagger_text=$'push\t200\t'"$dart_push"$'\nfloor\t201\t'"$dart_floor"
+reflex_label_flags=--label-imu  # the reflex teacher's DART patterns: with the IMU, as gait20's inputs
 select_seed=1001                      # selection walks: seeds 1001..., the table's are 1...
 conditions="none,push 5 N s,push 7 N s,rough floor 5 mm,rough floor 1 cm,friction 0.2"
 jobs=2
 
-rm -rf "$out"
-mkdir -p "$out"
-out=$(cd "$out" && pwd)
-log() { printf '[%s] %s\n' "$(date +%H:%M:%S)" "$*" >&2; }
-interrupted() {
-  find "$out" -name '*.tmp*' -type f -delete 2> /dev/null
-  echo "beyond.sh: interrupted; $out is incomplete (a new run rebuilds it)" >&2
-  trap - "$1"
-  kill -s "$1" $$
-}
-trap 'interrupted INT' INT
-trap 'interrupted TERM' TERM
-export SOURCE_DATE_EPOCH=${SOURCE_DATE_EPOCH:-$(date +%s)}
+fresh_out beyond.sh
 
 log "1. teachers: $patterns patterns each ($split learning), the open-loop and the reflex teacher"
 "$tools/ode-teacher" --patterns "$patterns" --split "$split" -o "$out/ellipse.pat" --test "$out/ellipse_gen.pat" \
@@ -89,73 +68,19 @@ log "1. teachers: $patterns patterns each ($split learning), the open-loop and t
   --test "$out/reflex_gen.pat" --summary "$out/reflex_teacher.tsv" 2> "$out/reflex_teacher.log"
 
 log "2. DART: each teacher walks with ${command_noise} deg of command noise, pushes and a rough floor"
-dart_data() {  # TEACHER SEED FLAGS... -> patterns on stdout
-  local teacher=$1 seed=$2 imu=""
-  shift 2
-  [ "$teacher" = reflex ] && imu=--label-imu
-  "$tools/ode-runner" --controller "$teacher" $imu --command-noise "$command_noise" --trials "$dart_trials" \
-    --duration "$dart_walk" --seed "$seed" "$@" --label-patterns - 2> /dev/null
-}
-for teacher in ellipse reflex; do
-  # shellcheck disable=SC2086
-  dart_data "$teacher" 101 $dart_push > "$out/dart_${teacher}_push.pat"
-  # shellcheck disable=SC2086
-  dart_data "$teacher" 111 $dart_floor > "$out/dart_${teacher}_floor.pat"
-  "$tools/snns-fmt" --concat "$out/$teacher.pat" "$out/dart_${teacher}_push.pat" "$out/dart_${teacher}_floor.pat" \
-    -o "$out/dart_$teacher.pat"
-done
+for teacher in ellipse reflex; do dart_set "$teacher"; done
 
 "$tools/elman-net" --inputs 16 --hidden 10 --outputs 12 --hidden-act Act_TanH --output-act Act_IdentityPlusBias \
   --name gait -o "$out/gait16.net"
 "$tools/elman-net" --inputs 20 --hidden 10 --outputs 12 --hidden-act Act_TanH --output-act Act_IdentityPlusBias \
   --name gait -o "$out/gait20.net"
 
-# train RUN_DIR NET PATTERNS GEN SEED: the paper's JE_Rprop protocol, checkpoints.
-train() {
-  mkdir -p "$1"
-  "$tools/elman-train" --net "$2" --patterns "$3" --test "$4" --test-interval "$test_interval" --keep best \
-    --learn-func JE_Rprop --learn-params $learn_params --init-func JE_Weights --init-params $init_params \
-    --seed "$5" --cycles "$cycles" --save-every "$save_every" --save-pattern "$1/ckpt_%04d.net" -o "$1/best.net" \
-    --log "$1/log.tsv" --quiet
-}
-# The checkpoints from first_checkpoint on (all in a reduced run's few).
-late_checkpoints() {
-  local c n
-  for c in "$1"/ckpt_*.net; do
-    n=${c##*ckpt_}; n=$((10#${n%.net}))
-    [ "$n" -ge "$first_checkpoint" ] && echo "$c"
-  done
-}
-# select_by_distance RUN_DIR: paper.sh's pick, the checkpoint that walks
-# farthest undisturbed without falling (else the best epoch's net).
-select_by_distance() {
-  "$tools/ode-runner" "$1"/ckpt_*.net --duration "$select_walk" --context-init 0.2 --threads 1 \
-    --seed "$select_seed" --best "$1/selected.net" --if-none skip --selection "$1/selection.tsv" 2> "$1/selection.log"
-  [ -f "$1/selected.net" ] || cp "$1/best.net" "$1/selected.net"
-}
-# select_by_walks RUN_DIR: the checkpoint with the most walks under the
-# selection conditions pooled (seeds apart from the table's), then fewest
-# falls, then farthest (ode-runner --best-by walks); none walking: the best
-# epoch's net.
-select_by_walks() {
-  local nets conditions=() condition
-  mapfile -t nets < <(late_checkpoints "$1")
-  for condition in "${select_conditions[@]}"; do conditions+=(--condition "$condition"); done
-  "$tools/ode-runner" "${nets[@]}" --duration "$select_walk" --trials "$select_trials" --context-init 0.2 \
-    --threads 1 --seed "$select_seed" "${conditions[@]}" --summary "$1/selection_walks.tsv" --best-by walks \
-    --best "$1/selected.net" --if-none skip --selection "$1/selection.tsv" 2> "$1/selection.log"
-  [ -f "$1/selected.net" ] || cp "$1/best.net" "$1/selected.net"
-}
-export tools learn_params init_params test_interval cycles save_every select_walk select_seed select_trials \
-  first_checkpoint out command_noise dagger_walk
-export -f train late_checkpoints select_by_distance select_by_walks
 select_conditions_text=$(printf '%s\n' "${select_conditions[@]}")
-export select_conditions_text
+share_settings
 
 log "3. training: JE_Rprop, $cycles cycles, seeds $seeds: paper, dart, reflex-dart; selection"
-# shellcheck disable=SC2086
+# shellcheck disable=SC2086,SC2016
 parallel -j "$jobs" --halt soon,fail=1 '
-  mapfile -t select_conditions <<< "$select_conditions_text"
   case {1} in
     paper) train "$out/runs/paper-{2}" "$out/gait16.net" "$out/ellipse.pat" "$out/ellipse_gen.pat" {2}
            select_by_distance "$out/runs/paper-{2}" ;;
@@ -166,40 +91,11 @@ parallel -j "$jobs" --halt soon,fail=1 '
   esac' ::: paper dart reflex-dart ::: $seeds
 
 log "4. DAgger: $dagger_rounds rounds per seed from reflex-dart's nets"
-# dagger SEED: round r walks the last round's net (beta = 0.5^r) pushed and
-# on a rough floor with the reflex teacher labelling, aggregates, retrains.
-dagger() {
-  local seed=$1 dir=$out/runs/reflex-dagger-$1 r beta data net
-  mkdir -p "$dir"
-  data=$out/dart_reflex.pat
-  net=$out/runs/reflex-dart-$seed/selected.net
-  for r in $(seq 1 "$dagger_rounds"); do
-    beta=$(awk -v r="$r" 'BEGIN { print 0.5 ^ r }')
-    # shellcheck disable=SC2086
-    "$tools/ode-runner" "$net" --labels-from reflex --beta "$beta" --context-init 0.2 --threads 1 \
-      --duration "$dagger_walk" --seed $((200 + 10 * r)) --push 5 --push-every 8 \
-      --label-patterns "$dir/round${r}_push.pat" 2> /dev/null
-    "$tools/ode-runner" "$net" --labels-from reflex --beta "$beta" --context-init 0.2 --threads 1 \
-      --duration "$dagger_walk" --seed $((201 + 10 * r)) --floor-roughness 0.005 \
-      --label-patterns "$dir/round${r}_floor.pat" 2> /dev/null
-    "$tools/snns-fmt" --concat "$data" "$dir/round${r}_push.pat" "$dir/round${r}_floor.pat" -o "$dir/round${r}.pat"
-    data=$dir/round${r}.pat
-    rm -rf "$dir/round$r"
-    train "$dir/round$r" "$out/gait20.net" "$data" "$out/reflex_gen.pat" "$seed"
-    net=$dir/round$r/best.net
-  done
-  cp "$dir/round$dagger_rounds"/ckpt_*.net "$dir/"
-  cp "$dir/round$dagger_rounds/best.net" "$dir/best.net"
-  mapfile -t select_conditions <<< "$select_conditions_text"
-  select_by_walks "$dir"
-}
-export dagger_rounds
-export -f dagger
-# shellcheck disable=SC2086
-parallel -j "$jobs" --halt soon,fail=1 dagger ::: $seeds
+# shellcheck disable=SC2086,SC2016
+parallel -j "$jobs" --halt soon,fail=1 \
+  'dagger {} reflex-dart "$out/gait20.net" "$out/reflex_gen.pat" "$out/dart_reflex.pat"' ::: $seeds
 
 log "5. the table: $trials walks of $walk s per cell"
-nets_of() { ls "$out"/runs/"$1"-*/selected.net | tr '\n' ' '; }
 "$here/robustness.sh" "$tools" "$out" --trials "$trials" --duration "$walk" --only "$conditions" --jobs "$jobs" \
   --column teacher=ellipse --column reflex=reflex --column "paper=$(nets_of paper)" \
   --column "dart=$(nets_of dart)" --column "reflex-dart=$(nets_of reflex-dart)" \

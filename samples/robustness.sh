@@ -6,14 +6,14 @@
 #
 #   samples/robustness.sh TOOLS_DIR OUT_DIR --nets "A.net B.net ..." \
 #       [--noise-nets "C.net ..."] [--trials N] [--duration S] [--quick] \
-#       [--only "LABEL,LABEL..."] [--walk-flags "FLAGS"] [--jobs N] [--jobs-only | --merge-only]
+#       [--only "LABEL,LABEL..."] [--walk-flags "FLAGS"] [--seed N] [--jobs N] [--jobs-only | --merge-only]
 #   samples/robustness.sh TOOLS_DIR OUT_DIR --column NAME=WHAT [--column ...] ...
 #
 # Each column gets at least N trials: the ellipse N seeds, each net
-# ceil(N / number of nets) seeds. The default columns are ellipse (the
+# ceil(N / number of nets) seeds, from --seed (default 1) on. The default columns are ellipse (the
 # teacher), paper (--nets) and noise (--noise-nets); --column NAME=WHAT
 # (repeatable, in order) gives the columns instead: WHAT is a teacher
-# (ellipse or reflex) or the nets' files, separated by spaces. Writes OUT_DIR/robustness.md (the table)
+# (ellipse, reflex or terrain) or the nets' files, separated by spaces. Writes OUT_DIR/robustness.md (the table)
 # and OUT_DIR/robustness.tsv (one row per walk: ode-runner's summary columns
 # but wall_seconds, then condition and column). The conditions are
 # ode-runner's robustness list (ode-runner --list-conditions robustness);
@@ -36,7 +36,7 @@ set -euo pipefail
 tools=$1 out=$2
 shift 2
 here=$(cd "$(dirname "$0")" && pwd)
-nets="" noise_nets="" trials=20 duration=120 quick=0 only="" jobs="" mode=all walk_flags=""
+nets="" noise_nets="" trials=20 duration=120 quick=0 only="" jobs="" mode=all walk_flags="" seed=1
 columns=()
 while [ $# -gt 0 ]; do
   case $1 in
@@ -48,12 +48,14 @@ while [ $# -gt 0 ]; do
     --quick) quick=1; shift ;;
     --only) only=$2; shift 2 ;;
     --walk-flags) walk_flags=$2; shift 2 ;;
+    --seed) seed=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --jobs-only) mode=jobs; shift ;;
     --merge-only) mode=merge; shift ;;
     *) echo "robustness.sh: unknown option $1" >&2; exit 1 ;;
   esac
 done
+case $seed in ''|*[!0-9]*) echo "robustness.sh: --seed: a whole number, not \"$seed\"" >&2; exit 1 ;; esac
 if [ ${#columns[@]} -eq 0 ]; then
   [ "$mode" = merge ] || [ -n "$nets" ] || { echo "robustness.sh: --nets is required" >&2; exit 1; }
   columns=("ellipse=ellipse" "paper=$nets")
@@ -97,11 +99,11 @@ write_jobs() {
       job=$((job + 1))
       part=$(printf %04d "$job")
       case $what in
-        ellipse|reflex) printf '%s\t%s\t%s\t\t%s\t1\t%s\tfile\n' "$part" "$label" "$what" "$trials" "$duration" ;;
+        ellipse|reflex|terrain) printf '%s\t%s\t%s\t\t%s\t%s\t%s\tfile\n' "$part" "$label" "$what" "$trials" "$seed" "$duration" ;;
         # Each net ceil(trials / nets) seeds, so that the column has at least $trials.
         *) read -r -d '' -a nets <<< "$what" || true
-           printf '%s\t%s\tnet\t%s\t%s\t1\t%s\t0.2\n' "$part" "$label" "${nets[*]}" \
-             "$(( (trials + ${#nets[@]} - 1) / ${#nets[@]} ))" "$duration" ;;
+           printf '%s\t%s\tnet\t%s\t%s\t%s\t%s\t0.2\n' "$part" "$label" "${nets[*]}" \
+             "$(( (trials + ${#nets[@]} - 1) / ${#nets[@]} ))" "$seed" "$duration" ;;
       esac >> "$sweep/sweep.tsv.tmp"
       printf 'parts/%s.tsv\t%s\t%s\n' "$part" "$label" "$column" >> "$sweep/parts.tsv.tmp"
     done
