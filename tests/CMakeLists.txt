@@ -81,6 +81,9 @@ add_suite(viewer sim WHOLE TOOLS ode-runner tsv-select)
 # pipeline: samples/beyond.sh --reduced end to end (issue 13's experiment).
 add_suite(beyond pipeline WHOLE LIBS snns_formats TOOLS ode-teacher elman-net elman-train ode-runner snns-fmt survival-table
           sweep-merge)
+# pipeline: samples/terrain.sh --reduced end to end (issue 23's experiment).
+add_suite(terrain pipeline WHOLE LIBS snns_formats TOOLS ode-teacher elman-net elman-train ode-runner snns-fmt
+          survival-table sweep-merge)
 # unit: Wilson intervals, Fisher exact tests and survival-table.
 add_suite(stats unit LIBS stats TOOLS survival-table tsv-select)
 # unit: sweep-merge on parts the tests write.
@@ -107,7 +110,7 @@ if(VALGRIND AND TARGET nets_tests)
   set_tests_properties(nets_interop_without_avx512 PROPERTIES COST 1000)
 endif()
 # The next longest, the end-to-end runs, right after it.
-foreach(whole pipeline beyond viewer)
+foreach(whole pipeline beyond terrain viewer)
   if(TEST ${whole})
     set_tests_properties(${whole} PROPERTIES COST 500)
   endif()
