@@ -515,8 +515,8 @@ void add_walks(const Table& table, Walks& walks) {
   size_t index[5];
   for (int k = 0; k < 5; ++k) index[k] = table.column(kRequired[k]);
   // Without the column (tables from before it), no walk has a flight.
-  const std::optional<size_t> crossed_index =
-      table.has_column("crossed") ? std::optional<size_t>(table.column("crossed")) : std::nullopt;
+  const bool has_crossed = table.has_column("crossed");
+  const size_t crossed_index = has_crossed ? table.column("crossed") : 0;
   if (table.rows() == 0) throw TableError(table.file(), 1, "a header and no walks");
   for (size_t r = 0; r < table.rows(); ++r) {
     const int line = table.line(r);
@@ -537,7 +537,7 @@ void add_walks(const Table& table, Walks& walks) {
     const double distance = std::strtod(distance_text.c_str(), &end);
     if (distance_text.empty() || end != distance_text.c_str() + distance_text.size() || !std::isfinite(distance))
       throw TableError(table.file(), line, "distance_m is not a number", distance_text);
-    const std::string crossed = crossed_index ? fields[*crossed_index] : "NA";
+    const std::string crossed = has_crossed ? fields[crossed_index] : "NA";
     if (crossed != "0" && crossed != "1" && crossed != "NA")
       throw TableError(table.file(), line, "crossed must be 0, 1 or NA", crossed);
     if (crossed == "1" && fell) throw TableError(table.file(), line, "crossed is 1 for a walk that fell", crossed);

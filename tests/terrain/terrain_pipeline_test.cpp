@@ -119,17 +119,28 @@ TEST_F(TerrainPipeline, TheTablesSeedsAreApartFromEveryOtherRange) {
   for (const SeedRange& range : ranges)
     if (range.purpose == "table") table = &range;
   ASSERT_NE(table, nullptr);
+  // Seeds 1-100 are the lead's for tuning by hand: recorded, so the checks below keep the table off them.
+  bool tuning = false;
+  for (const SeedRange& range : ranges)
+    tuning = tuning || (range.purpose.rfind("tuning", 0) == 0 && range.first == 1 && range.last >= 100);
+  EXPECT_TRUE(tuning) << "seeds.tsv records no tuning range 1-100";
   auto in = [](std::uint64_t seed, const SeedRange& range) { return seed >= range.first && seed <= range.last; };
   std::set<std::uint64_t> walked;  // the table's seeds, from its trial rows
   for (const std::string& s : tsv_column(read_file(terrain_out + "/robustness.tsv"), "seed")) walked.insert(std::stoull(s));
   ASSERT_FALSE(walked.empty());
   for (std::uint64_t seed : walked) {
     EXPECT_TRUE(in(seed, *table)) << "seed " << seed << " outside the table's recorded range";
-    for (const SeedRange& range : ranges)
-      if (&range != table) EXPECT_FALSE(in(seed, range)) << "seed " << seed << " also in " << range.purpose;
+    for (const SeedRange& range : ranges) {
+      if (&range != table) {
+        EXPECT_FALSE(in(seed, range)) << "seed " << seed << " also in " << range.purpose;
+      }
+    }
   }
-  for (const SeedRange& range : ranges)
-    if (&range != table) EXPECT_TRUE(range.last < table->first || range.first > table->last) << range.purpose;
+  for (const SeedRange& range : ranges) {
+    if (&range != table) {
+      EXPECT_TRUE(range.last < table->first || range.first > table->last) << range.purpose;
+    }
+  }
   // The selection walked the seeds recorded for it.
   const SeedRange* selection = nullptr;
   for (const SeedRange& range : ranges)
