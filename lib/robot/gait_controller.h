@@ -1,6 +1,8 @@
 #pragma once
 // What a gait controller sees and returns once per control step: the teacher
 // (ellipse + IK) implements it, and so does control::NetGaitController.
+#include <array>
+
 #include "lib/robot/robot_model.h"
 #include "lib/robot/simulation.h"
 
@@ -12,6 +14,8 @@ struct Observation {
   Angles angles{};   // measured joint angles at t, rad
   Bumpers bumpers{}; // paw contact in the last physics step
   Imu imu{};         // body attitude and rates at t
+  PawForces paw_forces{};                // N, per leg: normal force in the last physics step
+  std::array<double, 3> acceleration{};  // m/s², body axes: specific force over the last control step
 };
 
 class GaitController {

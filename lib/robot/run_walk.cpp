@@ -22,6 +22,7 @@ WalkSummary run_walk(const RobotModel& model, const RunOptions& options, GaitCon
   SimulationOptions sim_options = options.simulation;
   const long settle_steps = std::lround(options.settle_time / h);
   sim_options.start_time = -settle_steps * h;
+  sim_options.accelerometer_window = options.control_step;  // the mean over the control step (simulation.h)
   Simulation sim(model, sim_options, options.start_pose);
   MotorLaw motor_law(options.motor);
   WalkMetrics metrics(options.fall_angle);
@@ -43,6 +44,8 @@ WalkSummary run_walk(const RobotModel& model, const RunOptions& options, GaitCon
       obs.angles = sim.joint_angles();
       obs.bumpers = sim.bumpers();
       obs.imu = body_imu(sim);
+      obs.paw_forces = sim.paw_forces();
+      obs.acceleration = sim.accelerometer();
       const Angles targets = controller.targets(obs);
       for (double a : targets)
         if (!std::isfinite(a)) throw std::runtime_error("controller returned a non-finite target at t = " +

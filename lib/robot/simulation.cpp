@@ -46,6 +46,8 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
   if (!(options.stop_fudge_factor >= 0 && options.stop_fudge_factor <= 1))
     throw std::invalid_argument("stop fudge factor must be in [0, 1]");
   if (!(options.terrain.rough.max_height >= 0)) throw std::invalid_argument("rough floor height must not be negative");
+  if (!(options.accelerometer_window >= 0) || !std::isfinite(options.accelerometer_window))
+    throw std::invalid_argument("accelerometer window must not be negative");
   for (double a : start_pose)
     if (!std::isfinite(a)) throw std::invalid_argument("start pose is not finite");
   messages_at_start_ = ode_messages;
@@ -108,6 +110,9 @@ Simulation::Simulation(const RobotModel& model, const SimulationOptions& options
     }
   }
   place(start_pose);
+  // At rest before construction: the bodies start with no velocity.
+  const long window = std::max(1L, std::lround(options.accelerometer_window / h));
+  velocities_.assign(window + 1, {0, 0, 0});
 }
 
 Simulation::~Simulation() = default;

@@ -31,6 +31,9 @@ struct dSurfaceParameters;
 namespace robot {
 
 // One physics step of force impulse/h on the body centre.
+// Each paw's normal force from the floor, N, per leg (FL, FR, RL, RR).
+using PawForces = std::array<double, kLegs>;
+
 struct LateralPush {
   double time = -1;     // s (simulation clock, see start_time); < 0 = none
   double impulse = 0;   // N·s along +z (left); negative = toward -z
@@ -99,6 +102,12 @@ struct SimulationOptions {
   std::vector<LateralPush> pushes;  // in time order
   std::vector<Kick> kicks;          // in time order
   Terrain terrain;  // rough floor, stairs, ramp (terrain.h)
+  // s, the interval the accelerometer averages over, rounded to whole
+  // physics steps (at least one). run_walk sets it to the control step, so
+  // that a net reads the mean over what its last command did: one physics
+  // step's reading carries the contact springs' impacts, which a sample
+  // every control step would alias (as a real IMU's low-pass avoids).
+  double accelerometer_window = 0.05;
   // A body faster than this has blown up: step() stops with SimulationError
   // while the state is still finite (ODE itself would abort on NaN).
   double max_speed = 100;           // m/s
@@ -147,6 +156,9 @@ class Simulation {
   Angles joint_angles() const;
   // Contact of each paw with the floor in the last physics step.
   const Bumpers& bumpers() const { return bumpers_; }
+  // Each paw's normal force in the last solver step: the component along
+  // world up (+y) of the force its contact joints put on it, N; 0 in swing.
+  const PawForces& paw_forces() const { return paw_forces_; }
   // Contact of the body box with the floor in the last physics step.
   bool body_floor_contact() const { return body_contact_; }
   int contact_points() const { return contact_points_; }
@@ -156,6 +168,13 @@ class Simulation {
   Pose body_pose() const;
   // The body's angular velocity, rad/s, world frame.
   std::array<double, 3> body_angular_velocity() const;
+  // What an accelerometer at the body's centre reads: the specific force
+  // a - g, m/s², in the body's axes (x back, y up, z left when level; a
+  // level body at rest reads (0, +g, 0)), a the mean acceleration over the
+  // last accelerometer_window (the body's velocity change over it, kicks
+  // included). Before a whole window has passed, the robot counts as at
+  // rest before construction.
+  std::array<double, 3> accelerometer() const;
   std::vector<LinkPose> link_poses() const;
   // The kicks applied so far, in order.
   const std::vector<AppliedKick>& kicks() const { return applied_kicks_; }
@@ -172,6 +191,10 @@ class Simulation {
   // Every motor's maximum force, τmax × motor_scale.
   void bound_motors();
   void add_sole_contacts();
+  // Feedback on the paws' contact joints of this solver step (paw_contacts),
+  // set once their number is known; paw_forces_ read back from it.
+  void watch_paw_contacts();
+  void read_paw_forces();
   // dWorldStep with unbounded motor rows; false (state restored) when a
   // motor needed more than its limit.
   bool solve_motors_speculatively(double h);
@@ -189,11 +212,15 @@ class Simulation {
   std::size_t next_kick_ = 0;  // index into options_.kicks
   std::vector<AppliedKick> applied_kicks_;
   Bumpers bumpers_{};
+  PawForces paw_forces_{};
   bool body_contact_ = false;
   int contact_points_ = 0;
   double soft_erp_ = 0, soft_cfm_ = 0;  // for the solver step being made
   std::array<double, kJoints> motor_max_{};  // N·m, set_motor's, before motor_scale
   long messages_at_start_ = 0;
+  // The body's linear velocity (m/s, world) after each of the last
+  // accelerometer steps + 1 physics steps, the latest at steps_ % size.
+  std::vector<std::array<double, 3>> velocities_;
 };
 
 // Roll (about the walking axis, left side up positive), pitch (nose up

@@ -1,5 +1,6 @@
 // Contacts: the narrow phase of a robot geom against a floor geom, and the
-// contact joints made of its points (ODE's points, or a flat paw's sole).
+// contact joints made of its points (ODE's points, or a flat paw's sole),
+// and the paws' normal forces read back from those joints.
 #include "lib/robot/simulation.h"
 
 #include <optional>
@@ -28,10 +29,12 @@ void Simulation::collide_pair(dxGeom* o1, dxGeom* o2) {
       for (int k = 0; k < 3; ++k) g.normal[k] = -g.normal[k];
     o.paw_points[tag->leg].push_back(g);
   }
+  const bool paw = tag && tag->link == 2;
   for (int i = 0; i < n && !sole; ++i) {
     contact[i].surface = point_surface();
     dJointID j = dJointCreateContact(o.world, o.contacts, &contact[i]);
     dJointAttach(j, dGeomGetBody(o1), dGeomGetBody(o2));
+    if (paw) o.paw_contacts.push_back({j, tag->leg});
   }
   contact_points_ += n;
   if (!tag) return;
@@ -53,8 +56,10 @@ dSurfaceParameters Simulation::point_surface() const {
 void Simulation::add_sole_contacts() {
   Ode& o = *ode_;
   const ContactModel& c = model_.contact;
-  auto add = [&](const dContact& contact, dBodyID paw) {
-    dJointAttach(dJointCreateContact(o.world, o.contacts, &contact), paw, nullptr);
+  auto add = [&](const dContact& contact, int leg) {
+    dJointID j = dJointCreateContact(o.world, o.contacts, &contact);
+    dJointAttach(j, o.links[leg][2], nullptr);
+    o.paw_contacts.push_back({j, leg});
   };
   for (int leg = 0; leg < kLegs; ++leg) {
     std::vector<dContactGeom>& found = o.paw_points[leg];
@@ -74,7 +79,7 @@ void Simulation::add_sole_contacts() {
       dContact point{};
       point.geom = found[i];
       point.surface = point_surface();
-      add(point, paw);
+      add(point, leg);
     }
     found.clear();
     if (!w) continue;
@@ -94,8 +99,24 @@ void Simulation::add_sole_contacts() {
     // n points' springs in parallel: the same ERP, CFM / n.
     s.soft_erp = soft_erp_;
     s.soft_cfm = soft_cfm_ / static_cast<double>(w->merged.size());
-    add(sole, paw);
+    add(sole, leg);
   }
+}
+
+void Simulation::watch_paw_contacts() {
+  Ode& o = *ode_;
+  o.paw_feedback.resize(o.paw_contacts.size());
+  for (std::size_t i = 0; i < o.paw_contacts.size(); ++i)
+    dJointSetFeedback(o.paw_contacts[i].joint, &o.paw_feedback[i]);
+}
+
+void Simulation::read_paw_forces() {
+  Ode& o = *ode_;
+  paw_forces_ = {};
+  // The floor is static, so ODE keeps the paw as the joint's first body
+  // whichever order it was attached in: f1 is the force on the paw.
+  for (std::size_t i = 0; i < o.paw_contacts.size(); ++i) paw_forces_[o.paw_contacts[i].leg] += o.paw_feedback[i].f1[1];
+  o.paw_contacts.clear();
 }
 
 }  // namespace robot

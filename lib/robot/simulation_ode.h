@@ -132,6 +132,14 @@ struct Simulation::Ode {
   std::vector<const FloorGeom*> near;  // collide_floor's, kept to reuse its memory
   // PawContact::Sole: each paw's points of this solver step, normals into the paw.
   std::array<std::vector<dContactGeom>, kLegs> paw_points;
+  // The contact joints on paws in this solver step and their feedback (the
+  // feedback sized only once every joint exists: ODE keeps the pointers).
+  struct PawJoint {
+    dJointID joint;
+    int leg;
+  };
+  std::vector<PawJoint> paw_contacts;
+  std::vector<dJointFeedback> paw_feedback;
 
   BodyStates save_bodies() const {
     BodyStates s;

@@ -1,4 +1,5 @@
-// What can be read of the robot: joint angles, poses, and the body's IMU.
+// What can be read of the robot: joint angles, poses, the body's IMU and
+// its accelerometer.
 #include "lib/robot/simulation.h"
 
 #include <algorithm>
@@ -34,6 +35,22 @@ Pose Simulation::body_pose() const { return pose_of(ode_->body); }
 std::array<double, 3> Simulation::body_angular_velocity() const {
   const dReal* w = dBodyGetAngularVel(ode_->body);
   return {w[0], w[1], w[2]};
+}
+
+std::array<double, 3> Simulation::accelerometer() const {
+  const std::size_t n = velocities_.size();
+  const std::array<double, 3>& now = velocities_[steps_ % n];
+  const std::array<double, 3>& then = velocities_[(steps_ + 1) % n];  // n - 1 steps before
+  const double window = static_cast<double>(n - 1) * options_.physics_step;
+  // a - g in world axes (gravity is -y), then into the body's: R is
+  // body-to-world, so its transpose.
+  std::array<double, 3> f{};
+  for (int i = 0; i < 3; ++i) f[i] = (now[i] - then[i]) / window;
+  f[1] += model_.gravity;
+  const dReal* R = dBodyGetRotation(ode_->body);  // 3x4, row-major
+  std::array<double, 3> body{};
+  for (int j = 0; j < 3; ++j) body[j] = R[j] * f[0] + R[4 + j] * f[1] + R[8 + j] * f[2];
+  return body;
 }
 
 std::vector<LinkPose> Simulation::link_poses() const {

@@ -1,5 +1,6 @@
 // One physics step: the push due, collision, the solve (a step whose LCP
-// solve failed redone as two half steps), and the check for a blow-up.
+// solve failed redone as two half steps), the velocity the accelerometer
+// keeps, and the check for a blow-up.
 #include "lib/robot/simulation.h"
 
 #include <algorithm>
@@ -31,6 +32,7 @@ bool Simulation::advance(double h, double push) {
   contact_points_ = 0;
   collide_floor();
   add_sole_contacts();
+  watch_paw_contacts();
   if (push != 0) dBodyAddForce(o.body, 0, 0, push / h);
   const long messages = thread_ode_messages;
   if (options_.solver == Solver::QuickStep) {
@@ -40,6 +42,7 @@ bool Simulation::advance(double h, double push) {
     bound_motors();
     dWorldStep(o.world, h);
   }
+  read_paw_forces();
   dJointGroupEmpty(o.contacts);
   return thread_ode_messages == messages;
 }
@@ -86,6 +89,8 @@ void Simulation::step() {
     advance(h, push);
   }
   ++steps_;
+  const dReal* v = dBodyGetLinearVel(o.body);
+  velocities_[steps_ % velocities_.size()] = {v[0], v[1], v[2]};
   // ODE aborts the process on a non-finite quaternion inside dWorldStep, so
   // a blow-up must be stopped while the state is still finite: a speed far
   // beyond anything a walk produces counts as diverged.
