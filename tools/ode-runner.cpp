@@ -59,7 +59,11 @@ control::WalkRequest request(const po::variables_map& vm) {
   r.label_patterns = vm.count("label-patterns") > 0;
   if (!vm["labels-from"].defaulted()) r.labeller = vm["labels-from"].as<std::string>();
   r.beta = vm["beta"].as<double>();
-  r.label_imu = vm.count("label-imu") > 0;
+  r.label_sensors = vm["label-sensors"].as<std::string>();
+  if (vm.count("label-imu")) {
+    if (!vm["label-sensors"].defaulted()) throw cli::UsageError("--label-imu and --label-sensors together");
+    r.label_sensors = "imu";
+  }
   r.record = vm.count("record") > 0;
   if (vm.count("filmstrip")) r.filmstrip = control::FilmstripOptions{vm["film-from"].as<double>()};
   r.select_by = control::select_by_name(vm["best-by"].as<std::string>());
@@ -166,7 +170,10 @@ po::options_description own_options() {
     ("beta", po::value<double>()->default_value(0),
      "with --label-patterns: probability per control step that the teacher's targets are executed instead of "
      "the net's (DAgger's mixture)")
-    ("label-imu", "a teacher's --label-patterns with the 20 IMU inputs")
+    ("label-sensors", po::value<std::string>()->default_value("bumpers"),
+     "a teacher's --label-patterns up to this sensor group: bumpers (16 inputs), imu (20), contact (24) or "
+     "accel (27); see ode-teacher --help")
+    ("label-imu", "the same as --label-sensors imu")
     ("summary", po::value<std::string>(), "TSV, one row per trial (- = stdout)")
     ("record", po::value<std::string>(), "full trajectory TSV of the walk (one walk only)")
     ("filmstrip", po::value<std::string>(), "side-view filmstrip of the walk for gnuplot: 9 frames 0.5 s apart "

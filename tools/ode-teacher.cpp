@@ -61,7 +61,16 @@ void run(const cli::po::variables_map& vm) {
   options.record = vm.count("log-trajectory") > 0;
   options.label_patterns = true;
   options.labeller = spec.kind;
-  options.label_layout = control::InputLayout::through(vm.count("imu") ? "imu" : "bumpers");
+  std::string sensors = vm["sensors"].as<std::string>();
+  if (vm.count("imu")) {
+    if (!vm["sensors"].defaulted()) throw cli::UsageError("--imu and --sensors together");
+    sensors = "imu";
+  }
+  try {
+    options.label_layout = control::InputLayout::through(sensors);
+  } catch (const std::invalid_argument& e) {
+    throw cli::UsageError(std::string("--sensors: ") + e.what());
+  }
   options.input_noise_deg = vm["input-noise"].as<double>();
   options.divergence_ends_walk = false;
   options.measure_reference = false;
@@ -121,11 +130,16 @@ int main(int argc, char** argv) {
      "the outputs), mean_outputs_mse (predicting each output's mean over the -o set)")
     ("settings", po::value<std::string>(), "the walk options used, TSV \"option value\" (lengths in cm as given)")
     ("input-noise", po::value<double>()->default_value(0),
-     "Gaussian SD (deg) on the angles written as inputs (and, with --imu, deg and deg/s on the IMU's)")
+     "Gaussian SD (deg) on the angles written as inputs (and, with the imu group, deg and deg/s on the IMU's; "
+     "with accel, deg on the accelerometer's direction)")
     ("teacher", po::value<std::string>()->default_value("ellipse"),
      "ellipse (the paper's, open loop), reflex (closed loop: posture reflex and touchdown on contact, "
      "--reflex-*; see ode-runner --help) or terrain (the reflex teacher for uneven ground, --terrain-*)")
-    ("imu", "patterns with 20 inputs: the body's roll, pitch and their rates after the bumpers");
+    ("sensors", po::value<std::string>()->default_value("bumpers"),
+     "the patterns' inputs up to this sensor group: bumpers (16 inputs, the paper's), imu (20: the body's roll, "
+     "pitch and their rates), contact (24: each paw's normal force) or accel (27: the body's accelerometer); "
+     "the rule below")
+    ("imu", "the same as --sensors imu");
   // clang-format on
   walk_options::add(options);
   const std::string details = kDetails + control::GaitIo(robot::RobotModel()).description();
@@ -133,8 +147,9 @@ int main(int argc, char** argv) {
                            "Walks the simulated quadruped (ODE) with the paper's teacher: half-ellipse paw\n"
                            "trajectories turned into joint angles by Powell's method (or the closed-form\n"
                            "IK), tracked by the motor law Vel = -k(theta - theta_d), FMax = tau_max. Writes\n"
-                           "the walk as SNNS pattern files (16 inputs, 12 outputs) and prints a summary\n"
-                           "(distance, drift, roll/pitch, falls, tracking RMS, bumper duty) on stderr.",
+                           "the walk as SNNS pattern files (16 inputs or, with --sensors, up to 27; 12\n"
+                           "outputs) and prints a summary (distance, drift, roll/pitch, falls, tracking\n"
+                           "RMS, bumper duty) on stderr.",
                            details.c_str()};
   return cli::run_tool(info, argc, argv, options, {}, run);
 }

@@ -36,6 +36,14 @@ void encode_imu(const GaitIo&, const SensorReading& r, double* u) {
   u[3] = r.imu.pitch_rate / kImuRateUnit;
 }
 
+void encode_contact(const GaitIo& io, const SensorReading& r, double* u) {
+  for (int leg = 0; leg < robot::kLegs; ++leg) u[leg] = r.paw_forces[leg] / io.weight();
+}
+
+void encode_accel(const GaitIo& io, const SensorReading& r, double* u) {
+  for (int k = 0; k < 3; ++k) u[k] = r.acceleration[k] / io.gravity();
+}
+
 // clang-format off
 const std::vector<SensorGroup> kGroups = {
   {"angles", robot::kJoints,
@@ -47,6 +55,13 @@ const std::vector<SensorGroup> kGroups = {
   {"imu", 4,
    "the body's IMU: roll, pitch (1 unit = 0.25 rad) and their rates (1 unit\n"
    "    = 1 rad/s), roll positive left side up, pitch nose up", encode_imu},
+  {"contact", robot::kLegs,
+   "each paw's normal force FL, FR, RL, RR in the last physics step (1 unit\n"
+   "    = the robot's weight: 0 in swing, about 0.25 on four paws)", encode_contact},
+  {"accel", 3,
+   "the body's accelerometer: specific force a - g over the last control\n"
+   "    step along the body's x (back), y (up), z (left) axes (1 unit = g;\n"
+   "    standing level reads 0, 1, 0)", encode_accel},
 };
 // clang-format on
 
@@ -64,9 +79,22 @@ InputLayout InputLayout::through(const std::string& last) {
   InputLayout layout;
   for (const SensorGroup& g : kGroups) {
     layout.groups_.push_back(&g);
-    if (g.name == last) return layout;
+    if (g.name == last && layout.has("bumpers")) return layout;
   }
-  throw std::invalid_argument("no sensor group \"" + last + "\"");
+  throw std::invalid_argument("no gait input layout ends at \"" + last + "\" (" + last_groups() + ")");
+}
+
+std::string InputLayout::last_groups() {
+  std::vector<std::string> names;
+  InputLayout layout;
+  for (const SensorGroup& g : kGroups) {
+    layout.groups_.push_back(&g);
+    if (layout.has("bumpers")) names.push_back(g.name);
+  }
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return text;
 }
 
 InputLayout InputLayout::for_inputs(int inputs, const std::string& name) {
@@ -104,8 +132,9 @@ bool InputLayout::has(const std::string& group) const {
 }
 
 GaitIo::GaitIo(const robot::RobotModel& model, double margin, const InputLayout& layout)
-    : margin_(margin), layout_(layout) {
+    : margin_(margin), weight_(model.total_mass() * model.gravity), gravity_(model.gravity), layout_(layout) {
   if (!(margin >= 0) || !std::isfinite(margin)) throw std::invalid_argument("scaling margin must not be negative");
+  if (!(weight_ > 0) || !std::isfinite(weight_)) throw std::invalid_argument("the robot's weight must be positive");
   for (int leg = 0; leg < robot::kLegs; ++leg)
     for (int j = 0; j < robot::kJointsPerLeg; ++j) {
       const robot::Range r = model.limit(leg, j);
@@ -126,7 +155,7 @@ double GaitIo::unscale(int joint, double unit) const {
 }
 
 SensorReading sensor_reading(const robot::Observation& observation) {
-  return {observation.angles, observation.bumpers, observation.imu};
+  return {observation.angles, observation.bumpers, observation.imu, observation.paw_forces, observation.acceleration};
 }
 
 GaitInputs GaitIo::encode(const SensorReading& reading) const {
@@ -190,6 +219,18 @@ robot::Imu ImuNoise::operator()(const robot::Imu& measured) {
   robot::Imu noisy = measured;
   if (sd_ > 0)
     for (double* v : {&noisy.roll, &noisy.pitch, &noisy.roll_rate, &noisy.pitch_rate}) *v += sd_ * gaussian_();
+  return noisy;
+}
+
+AccelNoise::AccelNoise(double sd_deg, double gravity, std::uint64_t seed, const std::string& what)
+    : sd_(robot::rad(sd_deg) * gravity), gaussian_(seed ^ 0x9e3779b97f4a7c15ULL) {
+  if (!(sd_deg >= 0)) throw std::invalid_argument(what + " must not be negative");
+}
+
+std::array<double, 3> AccelNoise::operator()(const std::array<double, 3>& measured) {
+  std::array<double, 3> noisy = measured;
+  if (sd_ > 0)
+    for (double& v : noisy) v += sd_ * gaussian_();
   return noisy;
 }
 

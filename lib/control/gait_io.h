@@ -6,8 +6,9 @@
 // Inputs: sensor groups in a fixed order (sensor_groups(): the 12 measured
 // joint angles, the 4 bumpers, the body's IMU, ...), each with its own
 // scaling; a net reads the first groups its input count covers (16 units:
-// angles and bumpers, the paper's; 20: with the IMU). A new sensor is one
-// more group at the end of gait_io.cpp's table.
+// angles and bumpers, the paper's; 20: with the IMU; 24: with the paws'
+// contact forces; 27: with the accelerometer). A new sensor is one more
+// group at the end of gait_io.cpp's table.
 // Outputs (12 units): the 12 target angles in the same order. Each angle maps
 // linearly from [lo - m R, hi + m R] to [-1, 1], where [lo, hi] are the
 // joint's limits in the robot model, R = hi - lo and m the margin. Decoded
@@ -31,6 +32,12 @@ using GaitOutputs = std::array<double, kGaitOutputs>;
 // push rolls the teacher's body by up to about 0.2 rad at up to about 1 rad/s.
 constexpr double kImuAngleUnit = 0.25;
 constexpr double kImuRateUnit = 1.0;
+// The contact group reads each paw's normal force in units of the robot's
+// weight, RobotModel::total_mass() × gravity (153 N by default, payload not
+// included: the net is not told of it): 0 in swing, about 0.25 on four
+// paws, 0.5 on two. The accel group reads the specific force in units of
+// gravity (9.81 m/s² by default) per body axis (x back, y up, z left when
+// level), so a body standing level reads (0, 1, 0).
 
 class GaitIo;
 
@@ -40,13 +47,15 @@ struct SensorReading {
   robot::Angles angles{};
   robot::Bumpers bumpers{};
   robot::Imu imu{};
+  robot::PawForces paw_forces{};         // N
+  std::array<double, 3> acceleration{};  // m/s², specific force, body axes
 };
 // The reading of an observation: the one place a new sensor's value is taken.
 SensorReading sensor_reading(const robot::Observation& observation);
 
 // A group of input units: what they carry and how they are scaled.
 struct SensorGroup {
-  const char* name;         // "angles", "bumpers", "imu"
+  const char* name;         // "angles", "bumpers", "imu", "contact", "accel"
   int units;
   const char* description;  // for --help: order and scaling, lines of at most 72 characters
   void (*encode)(const GaitIo& io, const SensorReading& reading, double* units);
@@ -61,13 +70,17 @@ class InputLayout {
   // The layout of a net with `inputs` input units; throws
   // std::invalid_argument naming `name` when no run of groups adds up to it.
   static InputLayout for_inputs(int inputs, const std::string& name);
-  // The groups up to and including `last` ("bumpers": the paper's 16 inputs).
+  // The groups up to and including `last` ("bumpers": the paper's 16
+  // inputs); throws std::invalid_argument unless `last` is bumpers or a
+  // group after it (last_groups()).
   static InputLayout through(const std::string& last);
+  // "bumpers, imu, contact or accel": the groups a layout can end at.
+  static std::string last_groups();
   int inputs() const;
   bool has(const std::string& group) const;
   const std::vector<const SensorGroup*>& groups() const { return groups_; }
   bool operator==(const InputLayout& other) const { return groups_ == other.groups_; }
-  // "16 (angles, bumpers) or 20 (angles, bumpers, imu)": every layout.
+  // "16 (angles, bumpers) or 20 (angles, bumpers, imu) or ...": every layout.
   static std::string choices();
 
  private:
@@ -80,6 +93,8 @@ class GaitIo {
   explicit GaitIo(const robot::RobotModel& model, double margin = 0.1,
                   const InputLayout& layout = InputLayout::through("bumpers"));
   double margin() const { return margin_; }
+  double weight() const { return weight_; }    // N, the contact group's unit
+  double gravity() const { return gravity_; }  // m/s², the accel group's unit
   const InputLayout& layout() const { return layout_; }
   int inputs() const { return layout_.inputs(); }
   double scale(int joint, double angle) const;
@@ -99,6 +114,7 @@ class GaitIo {
 
  private:
   double margin_;
+  double weight_, gravity_;
   InputLayout layout_;
   std::array<robot::Range, robot::kJoints> limits_;
   std::array<robot::Range, robot::kJoints> spans_;
@@ -128,6 +144,22 @@ class ImuNoise {
 
  private:
   double sd_;  // rad, rad/s
+  Gaussian gaussian_;
+};
+
+// Seeded Gaussian noise on an accelerometer reading, as an error of its
+// direction: an SD of sd_deg tilts gravity's reading by that much, so each
+// axis gets rad(sd_deg) × gravity m/s² (the IMU's angles the same SD in
+// degrees, ImuNoise). Given the seed of an AngleNoise, it draws from a
+// stream of its own.
+class AccelNoise {
+ public:
+  // Throws std::invalid_argument ("WHAT must not be negative") for sd_deg < 0.
+  AccelNoise(double sd_deg, double gravity, std::uint64_t seed, const std::string& what);
+  std::array<double, 3> operator()(const std::array<double, 3>& measured);
+
+ private:
+  double sd_;  // m/s²
   Gaussian gaussian_;
 };
 

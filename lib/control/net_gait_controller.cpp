@@ -32,6 +32,7 @@ NetGaitController::NetGaitController(const nets::Network& net, const GaitIo& io,
       io_(io),
       noise_(options.sensor_noise_deg, options.noise_seed, "sensor noise"),
       imu_noise_(options.imu_noise_deg, options.noise_seed, "IMU noise"),
+      accel_noise_(options.imu_noise_deg, io.gravity(), options.noise_seed, "IMU noise"),
       state_(nets::je_order_start(net, options.context_init)),
       inputs_(io.inputs()),
       outputs_(kGaitOutputs) {
@@ -45,6 +46,7 @@ robot::Angles NetGaitController::targets(const robot::Observation& observation) 
   SensorReading reading = sensor_reading(observation);
   reading.angles = noise_(reading.angles);
   reading.imu = imu_noise_(reading.imu);
+  if (io_.layout().has("accel")) reading.acceleration = accel_noise_(reading.acceleration);
   const GaitInputs in = io_.encode(reading);
   std::copy(in.begin(), in.end(), inputs_.begin());
   nets::je_order_step(net_, state_, inputs_.data(), outputs_.data());

@@ -18,7 +18,9 @@ struct NetGaitControllerOptions {
   // from this value (the paper's 0.2, the value every training epoch starts from).
   std::optional<float> context_init;
   double sensor_noise_deg = 0;  // Gaussian SD added to the measured angles the net sees
-  double imu_noise_deg = 0;     // Gaussian SD on the IMU it sees (deg, and deg/s on the rates)
+  // Gaussian SD on the IMU it sees (deg, and deg/s on the rates), and on
+  // its accelerometer's direction (AccelNoise); none on the contact forces.
+  double imu_noise_deg = 0;
   std::uint64_t noise_seed = 1;
 };
 
@@ -35,6 +37,7 @@ class NetGaitController : public robot::GaitController {
   GaitIo io_;
   AngleNoise noise_;
   ImuNoise imu_noise_;
+  AccelNoise accel_noise_;
   nets::JeOrderState state_;
   std::vector<float> inputs_, outputs_;
 };

@@ -43,6 +43,7 @@ PluginGaitController::PluginGaitController(const NetPlugin& plugin, const GaitIo
       io_(io),
       noise_(options.sensor_noise_deg, options.noise_seed, "sensor noise"),
       imu_noise_(options.imu_noise_deg, options.noise_seed, "IMU noise"),
+      accel_noise_(options.imu_noise_deg, io.gravity(), options.noise_seed, "IMU noise"),
       state_((entry_.state_size + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t)),
       inputs_(io.inputs()),
       outputs_(kGaitOutputs) {
@@ -57,6 +58,7 @@ robot::Angles PluginGaitController::targets(const robot::Observation& observatio
   SensorReading reading = sensor_reading(observation);
   reading.angles = noise_(reading.angles);
   reading.imu = imu_noise_(reading.imu);
+  if (io_.layout().has("accel")) reading.acceleration = accel_noise_(reading.acceleration);
   const GaitInputs in = io_.encode(reading);
   std::copy(in.begin(), in.end(), inputs_.begin());
   entry_.step(state_.data(), inputs_.data(), outputs_.data());

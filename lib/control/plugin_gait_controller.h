@@ -45,6 +45,7 @@ class PluginGaitController : public robot::GaitController {
   GaitIo io_;
   AngleNoise noise_;
   ImuNoise imu_noise_;
+  AccelNoise accel_noise_;
   std::vector<std::max_align_t> state_;  // entry.state_size bytes, aligned for any type
   std::vector<float> inputs_, outputs_;
 };

@@ -10,6 +10,7 @@ TeacherPatterns::TeacherPatterns(const GaitIo& io, double input_noise_deg, std::
     : io_(io),
       noise_(input_noise_deg, seed, "input noise"),
       imu_noise_(input_noise_deg, seed, "input noise"),
+      accel_noise_(input_noise_deg, io.gravity(), seed, "input noise"),
       labels_(labels),
       fall_angle_(robot::rad(fall_angle_deg)) {}
 
@@ -21,11 +22,12 @@ void TeacherPatterns::control_step(const robot::Observation& obs, const robot::A
     fall_time_ = obs.time;
     return;
   }
-  // The IMU noise is drawn only where the patterns carry the IMU, so that
-  // 16-input patterns stay what they were.
+  // The IMU's and accelerometer's noise is drawn only where the patterns
+  // carry them, so that smaller layouts' patterns stay what they were.
   SensorReading reading = sensor_reading(obs);
   reading.angles = noise_(reading.angles);
   if (io_.layout().has("imu")) reading.imu = imu_noise_(reading.imu);
+  if (io_.layout().has("accel")) reading.acceleration = accel_noise_(reading.acceleration);
   const GaitInputs in = io_.encode(reading);
   const GaitOutputs out = io_.encode_targets(labels_ ? labels_->label() : targets);
   snns::Pattern p;

@@ -2,7 +2,8 @@
 // A walk as SNNS training patterns, encoded by the gait rule (gait_io.h): per
 // control step c, inputs = the angles measured at t = c·dt (optionally with
 // seeded Gaussian noise, in the patterns only, never in the control), the
-// bumpers and, with the IMU layout, the body's IMU; outputs = the targets
+// bumpers and the further groups of the layout (IMU, contact forces,
+// accelerometer); outputs = the targets
 // computed at step c and held over [t, t + dt], i.e. the angles to reach at
 // t + dt. (Pairing the inputs with the command of step c + 1 instead makes
 // trained nets walk 1.5 times too fast.) The targets are the walk's own, or
@@ -22,7 +23,9 @@ namespace control {
 class TeacherPatterns : public robot::WalkObserver {
  public:
   // input_noise_deg: SD on the angles, and in deg/s on the IMU rates and deg
-  // on its angles. fall_angle_deg: roll or pitch past it ends the recording.
+  // on its angles and the accelerometer's direction (AccelNoise); the
+  // contact forces, like the bumpers, carry none. fall_angle_deg: roll or
+  // pitch past it ends the recording.
   TeacherPatterns(const GaitIo& io, double input_noise_deg, std::uint64_t seed,
                   const ExpertRollout* labels = nullptr, double fall_angle_deg = 45);
   void control_step(const robot::Observation& observation, const robot::Angles& targets,
@@ -37,6 +40,7 @@ class TeacherPatterns : public robot::WalkObserver {
   GaitIo io_;
   AngleNoise noise_;
   ImuNoise imu_noise_;
+  AccelNoise accel_noise_;
   const ExpertRollout* labels_;
   double fall_angle_;  // rad
   double fall_time_ = -1;

@@ -94,8 +94,13 @@ void WalkRequest::validate() const {
   if (!(beta >= 0 && beta <= 1)) throw RequestError("beta must be in [0, 1], not " + number(beta));
   if (beta > 0 && !label_patterns) throw RequestError("beta mixes the teacher into labelled walks only");
   if (beta > 0 && kind != ControllerKind::Net) throw RequestError("beta mixes a teacher into a net's walk only");
-  if (label_imu && kind == ControllerKind::Net)
-    throw RequestError("the IMU group is for a teacher's patterns: a net's follow its input count");
+  try {
+    InputLayout::through(label_sensors);
+  } catch (const std::invalid_argument& e) {
+    throw RequestError(std::string("label sensors: ") + e.what());
+  }
+  if (label_sensors != "bumpers" && kind == ControllerKind::Net)
+    throw RequestError("the " + label_sensors + " group is for a teacher's patterns: a net's follow its input count");
   if (label_patterns && static_cast<double>(walks) * std::ceil(duration / setup.run.control_step) > kMaxPatterns)
     throw RequestError("up to " + number(walks * std::ceil(duration / setup.run.control_step)) +
                        " label patterns are more than one run takes (" + std::to_string(kMaxPatterns) + ")");
@@ -150,7 +155,7 @@ WalkReport run_request(const WalkRequest& request, const std::function<void(std:
   }
   for (const std::string& path : request.plugins) nets.push_back({path, {}, std::make_shared<NetPlugin>(path)});
   WalkReport report;
-  report.pattern_inputs = request.label_imu ? InputLayout::through("imu").inputs() : InputLayout::through("bumpers").inputs();
+  report.pattern_inputs = InputLayout::through(request.label_sensors).inputs();
   if (kind == ControllerKind::Net) {
     report.pattern_inputs = gait_net_inputs(nets.front());
     if (request.label_patterns)
@@ -168,7 +173,7 @@ WalkReport run_request(const WalkRequest& request, const std::function<void(std:
   options.label_patterns = request.label_patterns;
   options.labeller = labeller_of(request);
   options.beta = request.beta;
-  if (request.label_imu) options.label_layout = InputLayout::through("imu");
+  options.label_layout = InputLayout::through(request.label_sensors);
   for (const std::string& label : request.conditions) options.conditions.push_back(condition_named(label).disturbances);
 
   std::vector<TrialSpec> specs;

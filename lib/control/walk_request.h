@@ -52,7 +52,9 @@ struct WalkRequest {
   bool label_patterns = false;        // TrialOptions::label_patterns
   std::string labeller;               // empty: ellipse for nets, a teacher itself
   double beta = 0;
-  bool label_imu = false;  // a teacher's patterns with the IMU group
+  // A teacher's label patterns: the last sensor group of their layout
+  // (InputLayout::through; "imu" adds the IMU's 4 inputs).
+  std::string label_sensors = "bumpers";
   bool record = false;     // the trajectory of the single walk
   std::optional<FilmstripOptions> filmstrip;  // the single walk's filmstrip
   SelectBy select_by = SelectBy::Distance;
