@@ -83,8 +83,13 @@ TEST(WalkRequest, LabellingMixingAndConditions) {
   r.beta = 2;
   EXPECT_EQ(refusal(r), "beta must be in [0, 1], not 2");
   r = net_request();
-  r.label_imu = true;
-  EXPECT_EQ(refusal(r), "the IMU group is for a teacher's patterns: a net's follow its input count");
+  r.label_sensors = "imu";
+  EXPECT_EQ(refusal(r), "the imu group is for a teacher's patterns: a net's follow its input count");
+  r = WalkRequest();
+  r.label_sensors = "angles";
+  EXPECT_EQ(refusal(r), "label sensors: no gait input layout ends at \"angles\" (bumpers, imu, contact or accel)");
+  r.label_sensors = "accel";
+  EXPECT_EQ(refusal(r), "");
   r = WalkRequest();
   r.conditions = {"push 9 N s"};
   EXPECT_EQ(refusal(r), "no condition \"push 9 N s\"");

@@ -101,7 +101,8 @@ TEST(OdeRunner, RefusesANetOfTheWrongShapeWithOneLine) {
   ASSERT_EQ(run(tool_path("elman-net") + " --inputs 17 --hidden 3 --outputs 12 -o " + dir + "/wide.net").exit_code, 0);
   const auto wide = run(tool_path("ode-runner") + " --net " + dir + "/wide.net --duration 1");
   EXPECT_EQ(wide.exit_code, 1);
-  EXPECT_NE(wide.err.find("wide.net: a gait net needs 16 (angles, bumpers) or 20 (angles, bumpers, imu) inputs, "
+  EXPECT_NE(wide.err.find("wide.net: a gait net needs 16 (angles, bumpers) or 20 (angles, bumpers, imu) or 24 "
+                          "(angles, bumpers, imu, contact) or 27 (angles, bumpers, imu, contact, accel) inputs, "
                           "this one has 17"),
             std::string::npos)
       << wide.err;
