@@ -113,6 +113,7 @@ void run(const po::variables_map& vm) {
   }
   const std::string if_none = vm["if-none"].as<std::string>();
   if (if_none != "fail" && if_none != "skip") throw cli::UsageError("--if-none must be fail or skip");
+  if (vm.count("record-floor") && !vm.count("record")) throw cli::UsageError("--record-floor goes with --record");
   const control::WalkRequest req = request(vm);
   try {
     req.validate();
@@ -126,6 +127,7 @@ void run(const po::variables_map& vm) {
 
   if (vm.count("summary")) cli::write_output(vm["summary"].as<std::string>(), report.trials_tsv());
   if (req.record) cli::write_output(vm["record"].as<std::string>(), report.results.front().trajectory);
+  if (vm.count("record-floor")) cli::write_output(vm["record-floor"].as<std::string>(), report.results.front().floor);
   if (req.filmstrip) cli::write_output(vm["filmstrip"].as<std::string>(), report.results.front().filmstrip);
   if (req.label_patterns)
     cli::write_output(vm["label-patterns"].as<std::string>(),
@@ -176,6 +178,9 @@ po::options_description own_options() {
     ("label-imu", "the same as --label-sensors imu")
     ("summary", po::value<std::string>(), "TSV, one row per trial (- = stdout)")
     ("record", po::value<std::string>(), "full trajectory TSV of the walk (one walk only)")
+    ("record-floor", po::value<std::string>(),
+     "with --record: the walk's floor boxes (rough floor, stairs, ramp) as TSV for the viewer "
+     "(lib/control/floor_tsv.h)")
     ("filmstrip", po::value<std::string>(), "side-view filmstrip of the walk for gnuplot: 9 frames 0.5 s apart "
                                             "(lib/control/filmstrip.h; one walk only)")
     ("film-from", po::value<double>()->default_value(0), "gait time of the filmstrip's first frame (s)")

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "lib/control/floor_tsv.h"
 #include "lib/control/net_gait_controller.h"
 #include "lib/control/plugin_gait_controller.h"
 #include "lib/control/rollout.h"
@@ -102,7 +103,10 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
   result.summary = robot::run_walk(model, run, walking, &observers);
   result.crossing_distance = crossing_distance(run.simulation.terrain, model, setup.teacher.gait);
   result.phase_rms = phase_aligned_rms(cycle, recorder.targets());
-  if (options.record) result.trajectory = recorder.text();
+  if (options.record) {
+    result.trajectory = recorder.text();
+    result.floor = floor_tsv(robot::floor_boxes(run.simulation.terrain));
+  }
   if (film) result.filmstrip = film->text();
   if (patterns) {
     result.patterns = patterns->pattern_set(0, patterns->size()).patterns;

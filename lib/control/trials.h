@@ -59,7 +59,7 @@ struct TrialSpec {
 
 struct TrialOptions {
   std::optional<float> context_init;  // nullopt: the net file's activations
-  bool record = false;                // keep the full trajectory text
+  bool record = false;                // keep the full trajectory text and the floor's boxes
   std::optional<FilmstripOptions> filmstrip;  // draw the walk's filmstrip (TrialResult::filmstrip)
   int threads = 0;                    // 0: one per core
   // Called after each trial with the number finished so far, one call at a
@@ -92,6 +92,7 @@ struct TrialResult {
   PhaseRms phase_rms;    // net against the teacher's cycle, by gait phase
   double push_time = -1; // gait time of the push, < 0 = none
   std::string trajectory;  // with TrialOptions::record
+  std::string floor;       // with TrialOptions::record: floor_tsv of the trial's terrain
   std::string filmstrip;   // with TrialOptions::filmstrip
   std::vector<snns::Pattern> patterns;  // with TrialOptions::label_patterns, up to a fall
   double label_fall_time = -1;          // gait time of the fall that ended them, < 0 for none
