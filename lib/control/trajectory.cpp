@@ -15,6 +15,20 @@ std::string column_name(const std::string& link) {
 
 }  // namespace
 
+std::string TrajectoryRecorder::kick_columns() const {
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "\t%d\t%.5f\t%.5f\n", kicks_, kick_dv_[0], kick_dv_[1]);
+  return buf;
+}
+
+void TrajectoryRecorder::physics_step(const robot::Simulation& sim, const robot::Angles&) {
+  if (!keep_text_) return;
+  for (; kicks_seen_ < sim.kicks().size(); ++kicks_seen_) {
+    ++kicks_;
+    for (int axis = 0; axis < 2; ++axis) kick_dv_[axis] += sim.kicks()[kicks_seen_].delta_v[axis];
+  }
+}
+
 void TrajectoryRecorder::control_step(const robot::Observation& obs, const robot::Angles& targets,
                                       const robot::Simulation& sim) {
   targets_.push_back(targets);
@@ -29,12 +43,16 @@ void TrajectoryRecorder::control_step(const robot::Observation& obs, const robot
         for (int j = 0; j < robot::kJointsPerLeg; ++j)
           header_ += std::string("\t") + kind + "_" + robot::leg_name(leg) + "_" + robot::joint_name(j) + "_deg";
     for (int leg = 0; leg < robot::kLegs; ++leg) header_ += std::string("\tbumper_") + robot::leg_name(leg);
-    header_ += "\n";
+    header_ += "\tkick\tkick_dv_x_mps\tkick_dv_z_mps\n";
   }
+  if (!pending_.empty()) rows_ << pending_ << kick_columns();
+  pending_.clear();
+  kicks_ = 0;
+  kick_dv_[0] = kick_dv_[1] = 0;
   char buf[64];
   auto put = [&](const char* format, double v) {
     std::snprintf(buf, sizeof buf, format, v);
-    rows_ << buf;
+    pending_ += buf;
   };
   const robot::Pose body = sim.body_pose();
   const robot::Attitude a = robot::attitude(body);
@@ -50,10 +68,11 @@ void TrajectoryRecorder::control_step(const robot::Observation& obs, const robot
   }
   for (double v : obs.angles) put("\t%.4f", robot::deg(v));
   for (double v : targets) put("\t%.4f", robot::deg(v));
-  for (bool b : obs.bumpers) rows_ << '\t' << (b ? 1 : 0);
-  rows_ << '\n';
+  for (bool b : obs.bumpers) pending_ += b ? "\t1" : "\t0";
 }
 
-std::string TrajectoryRecorder::text() const { return header_ + rows_.str(); }
+std::string TrajectoryRecorder::text() const {
+  return header_ + rows_.str() + (pending_.empty() ? "" : pending_ + kick_columns());
+}
 
 }  // namespace control
