@@ -1,6 +1,8 @@
 // samples/viewer/make-viewer.sh end to end: a short walk recorded by
 // ode-runner becomes a page that headless Chromium draws at the times the URL
-// fragment asks for; bad input gives one line on stderr and no page.
+// fragment asks for; a walk over stairs with kicks, built with --floor, gets
+// its boxes drawn and its kicks marked; bad input gives one line on stderr
+// and no page.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -71,6 +73,9 @@ class Viewer : public ::testing::Test {
     dir = test_support::temp_dir();
     walk = dir + "/walk.tsv";
     page = dir + "/walk.html";
+    stairs_walk = dir + "/stairs.tsv";
+    stairs_floor = dir + "/stairs-floor.tsv";
+    stairs_page = dir + "/stairs.html";
     const auto rec = run(shell_quoted(test_support::tool_path("ode-runner")) +
                          " --controller ellipse --duration 6 --record " + shell_quoted(walk));
     record_exit = rec.exit_code;
@@ -79,6 +84,16 @@ class Viewer : public ::testing::Test {
     const auto build = run(shell_quoted(script) + " " + shell_quoted(walk) + " " + shell_quoted(page) + " " + shell_quoted(build_dir));
     build_exit = build.exit_code;
     build_err = build.err;
+    // Stairs of 4 cm 0.5 m ahead and kicks at 2 and 4 s.
+    const auto stairs = run(shell_quoted(test_support::tool_path("ode-runner")) +
+                            " --controller ellipse --duration 6 --stairs 4 --kick 0.5 --kick-every 2 --record " +
+                            shell_quoted(stairs_walk) + " --record-floor " + shell_quoted(stairs_floor));
+    const auto stairs_build = run(shell_quoted(script) + " --floor " + shell_quoted(stairs_floor) + " " +
+                                  shell_quoted(stairs_walk) + " " + shell_quoted(stairs_page) + " " +
+                                  shell_quoted(build_dir));
+    if (stairs.exit_code != 0) build_err += stairs.err;
+    if (stairs_build.exit_code != 0) build_err += stairs_build.err;
+    if (build_exit == 0) build_exit = stairs.exit_code != 0 ? stairs.exit_code : stairs_build.exit_code;
     const auto which = run("command -v chromium || command -v chromium-browser");
     chromium = which.exit_code == 0 ? which.out.substr(0, which.out.find('\n')) : "";
   }
@@ -92,21 +107,25 @@ class Viewer : public ::testing::Test {
   // Runs headless Chromium on the page with `fragment` and `action`
   // (--dump-dom or --screenshot=FILE); returns its stdout.
   static std::string browse(const std::string& fragment, const std::string& action) {
+    return browse_page(page, fragment, action);
+  }
+  static std::string browse_page(const std::string& which, const std::string& fragment, const std::string& action) {
     const std::string profile = test_support::temp_dir();
     const auto r = run("timeout 60 " + shell_quoted(chromium) +
                        " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run"
                        " --disable-background-networking --disable-component-update --disable-sync"
                        " --window-size=1200,900 --user-data-dir=" + shell_quoted(profile) + " " + action + " " +
-                       shell_quoted("file://" + page + "#" + fragment));
+                       shell_quoted("file://" + which + "#" + fragment));
     run("rm -rf " + shell_quoted(profile));
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return r.out;
   }
 
-  static std::string dir, walk, page, chromium, record_err, build_err;
+  static std::string dir, walk, page, stairs_walk, stairs_floor, stairs_page, chromium, record_err, build_err;
   static int record_exit, build_exit;
 };
-std::string Viewer::dir, Viewer::walk, Viewer::page, Viewer::chromium, Viewer::record_err, Viewer::build_err;
+std::string Viewer::dir, Viewer::walk, Viewer::page, Viewer::stairs_walk, Viewer::stairs_floor, Viewer::stairs_page,
+    Viewer::chromium, Viewer::record_err, Viewer::build_err;
 int Viewer::record_exit = -1, Viewer::build_exit = -1;
 
 #define REQUIRE_CHROMIUM()                                                                    \
@@ -193,14 +212,120 @@ TEST_F(Viewer, ScreenshotIsAPictureOfTheWindow) {
   EXPECT_EQ(big_endian(png, 20), 900u);
 }
 
+TEST_F(Viewer, PageBuiltWithFloorEmbedsItsBoxesAndWithoutItAFlatFloor) {
+  const std::string with = read_file(stairs_page), without = read_file(page);
+  EXPECT_EQ(with.find("@FLOOR@"), std::string::npos);
+  const auto boxes = table(read_file(stairs_floor));
+  ASSERT_EQ(boxes.size(), 6u);  // header and the 5 treads of 3 steps up and down
+  for (size_t i = 1; i < boxes.size(); ++i) EXPECT_NE(with.find("\n" + join(boxes[i]) + "\n"), std::string::npos) << i;
+  EXPECT_NE(without.find("<script type=\"text/tab-separated-values\" id=\"floor\">\n</script>"), std::string::npos);
+  EXPECT_EQ(without.find(join(boxes[1])), std::string::npos);
+}
+
+TEST_F(Viewer, DrawsTheStairsAndMarksEachKickForASecond) {
+  REQUIRE_CHROMIUM();
+  auto probe = probe_fields(browse_page(stairs_page, "t=2.5&paused", "--dump-dom"));
+  ASSERT_FALSE(probe.empty()) << "no probe line in the page's DOM";
+  EXPECT_EQ(probe["floor_boxes"], "5");
+  EXPECT_EQ(probe["kicks"], "2");
+  EXPECT_EQ(probe["kick_shown"], "0");
+  // Both views show 0.58 m either side of the body at 500 px/m: the treads
+  // in that range, each 25 cm long and 4, 8, 12, 8, 4 cm high, cover their
+  // side areas (an edge line more, a pixel less where they meet) and, 3 m
+  // wide, the top view's whole height of 300 px.
+  const double body_x = std::stod(probe["body_x"]), from = body_x - 0.58, to = body_x + 0.58;
+  const double heights[5] = {0.04, 0.08, 0.12, 0.08, 0.04};
+  double side_area = 0, top_area = 0;
+  for (int i = 0; i < 5; ++i) {
+    const double front = -(0.5 + 0.25 * i), back = front - 0.25;
+    const double seen = std::max(0.0, std::min(front, to) - std::max(back, from));
+    side_area += seen * 500 * heights[i] * 500;
+    top_area += seen * 500 * 300;
+  }
+  ASSERT_GT(side_area, 1000) << "the stairs are out of the side view at body_x " << body_x;
+  EXPECT_GT(std::stod(probe["side_floor_px"]), 0.9 * side_area);
+  EXPECT_LT(std::stod(probe["side_floor_px"]), 1.3 * side_area);
+  EXPECT_GT(std::stod(probe["top_floor_px"]), 0.95 * top_area);
+  EXPECT_LT(std::stod(probe["top_floor_px"]), 1.05 * top_area);
+  EXPECT_EQ(probe_fields(browse_page(stairs_page, "t=3.5&paused", "--dump-dom"))["kick_shown"], "-1");
+  EXPECT_EQ(probe_fields(browse_page(stairs_page, "t=4.5&paused", "--dump-dom"))["kick_shown"], "1");
+  // The flat page draws no floor and no kicks.
+  probe = probe_fields(browse("t=2.5&paused", "--dump-dom"));
+  EXPECT_EQ(probe["floor_boxes"], "0");
+  EXPECT_EQ(probe["side_floor_px"], "0");
+  EXPECT_EQ(probe["top_floor_px"], "0");
+  EXPECT_EQ(probe["kicks"], "0");
+  EXPECT_EQ(probe["kick_shown"], "-1");
+}
+
+// The traces cover 2 x the window around the current time, kept inside the
+// walk; with a window wider than the walk, the whole walk.
+TEST_F(Viewer, TracesShowAWindowAroundTheCurrentTime) {
+  REQUIRE_CHROMIUM();
+  const std::string last = table(read_file(walk)).back()[0];  // 5.950
+  const struct {
+    std::string fragment, from, to;
+  } cases[] = {
+      {"t=3.0&paused&window=1", "2.000", "4.000"},
+      {"t=0.2&paused&window=1", "0.000", "2.000"},
+      {"t=5.9&paused&window=2", "1.950", last},
+      {"t=3.0&paused", "0.000", last},  // the default ±4 s is wider than the 6 s walk
+      {"t=3.0&paused&window=all", "0.000", last},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.fragment);
+    auto probe = probe_fields(browse(c.fragment, "--dump-dom"));
+    EXPECT_EQ(probe["trace_from"], c.from);
+    EXPECT_EQ(probe["trace_to"], c.to);
+  }
+}
+
+TEST_F(Viewer, BadFloorGivesOneLineAndNoPage) {
+  const auto boxes = table(read_file(stairs_floor));
+  std::vector<std::string> text_cell = boxes[2];
+  text_cell[1] = "high";  // y_m
+  const struct {
+    std::string name;
+    bool exists;
+    std::string content, expected;
+  } cases[] = {
+      {"absent.tsv", false, "", "absent.tsv: cannot open (no such file)"},
+      {"empty.tsv", true, "", "empty.tsv:1: empty file: no header"},
+      {"no-angle.tsv", true, "x_m\ty_m\tz_m\tsize_x_m\tsize_y_m\tsize_z_m\n",
+       "no-angle.tsv:1: no column \"angle_deg\""},
+      {"text.tsv", true, join(boxes[0]) + "\n" + join(boxes[1]) + "\n" + join(text_cell) + "\n",
+       "text.tsv:3: y_m is not a number (near \"high\")"},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    const std::string folder = test_support::temp_dir();
+    const std::string floor = folder + "/" + c.name;
+    if (c.exists) test_support::write_file(floor, c.content);
+    const auto r = run(shell_quoted(script) + " --floor " + shell_quoted(floor) + " " + shell_quoted(walk) + " " +
+                       shell_quoted(folder + "/out.html") + " " + shell_quoted(build_dir));
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err.rfind(folder + "/" + c.expected, 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(run("test -e " + shell_quoted(folder + "/out.html")).exit_code, 1);
+    EXPECT_EQ(run("ls -A " + shell_quoted(folder) + " | grep -c '^\\.'").out, "0\n") << "a temporary file is left";
+    run("rm -rf " + shell_quoted(folder));
+  }
+  const auto no_file = run(shell_quoted(script) + " " + shell_quoted(walk) + " " + shell_quoted(dir + "/x.html") +
+                           " " + shell_quoted(build_dir) + " --floor");
+  EXPECT_EQ(no_file.exit_code, 1);
+  EXPECT_EQ(no_file.err.rfind("usage: make-viewer.sh [--floor FLOOR.tsv]", 0), 0u) << no_file.err;
+}
+
 // Each bad input: exit 1, one line naming the file (and line), no page and no
 // temporary file left in the output folder.
 TEST_F(Viewer, BadInputGivesOneLineAndNoPage) {
   const auto rows = table(read_file(walk));
   const std::string header = join(rows[0]);
   std::vector<std::string> no_bumper = rows[0], row_without = rows[1];
-  no_bumper.pop_back();
-  row_without.pop_back();
+  const auto bumper_rr = std::find(no_bumper.begin(), no_bumper.end(), "bumper_RR") - no_bumper.begin();
+  ASSERT_LT(bumper_rr, static_cast<long>(no_bumper.size()));
+  no_bumper.erase(no_bumper.begin() + bumper_rr);
+  row_without.erase(row_without.begin() + bumper_rr);
   std::vector<std::string> text_cell = rows[2];
   text_cell[1 + 3 + 3] = "x";  // body_x
   const struct {
