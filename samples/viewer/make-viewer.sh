@@ -80,7 +80,8 @@ for kind in measured target; do
 done
 for leg in FL FR RL RR; do columns+=,bumper_$leg; done
 # Trajectories recorded before the kick columns existed are still read, without kicks.
-if head -n 1 "$input" | tr '\t' '\n' | grep -qx kick; then columns+=,kick,kick_dv_x_mps,kick_dv_z_mps; fi
+header=$'\t'$(head -n 1 "$input")$'\t'
+case $header in *$'\t'kick$'\t'*) columns+=,kick,kick_dv_x_mps,kick_dv_z_mps ;; esac
 "$tsv_select" --columns "$columns" --numbers --increasing t_s "$input" > "$data" 2> "$data.err" ||
   die "$(sed 's/^tsv-select: //' "$data.err")"
 [ "$(wc -l < "$data")" -gt 1 ] || die "$input:1: no trajectory rows after the header"

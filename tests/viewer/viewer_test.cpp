@@ -280,6 +280,25 @@ TEST_F(Viewer, TracesShowAWindowAroundTheCurrentTime) {
   }
 }
 
+// A walk recorded before the kick columns existed still makes a page.
+TEST_F(Viewer, TrajectoryWithoutKickColumnsStillBuilds) {
+  const auto rows = table(read_file(walk));
+  ASSERT_EQ(rows[0][rows[0].size() - 3], "kick");
+  std::string old_text;
+  for (const auto& r : rows) old_text += join(std::vector<std::string>(r.begin(), r.end() - 3)) + "\n";
+  const std::string folder = test_support::temp_dir();
+  test_support::write_file(folder + "/old.tsv", old_text);
+  const auto r = run(shell_quoted(script) + " " + shell_quoted(folder + "/old.tsv") + " " +
+                     shell_quoted(folder + "/old.html") + " " + shell_quoted(build_dir));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string html = read_file(folder + "/old.html");
+  // The embedded header ends at the bumpers, and with kick columns at those.
+  EXPECT_NE(html.find("\tbumper_RR\n"), std::string::npos);
+  EXPECT_EQ(html.find("\tkick\t"), std::string::npos);
+  EXPECT_NE(read_file(page).find("\tbumper_RR\tkick\tkick_dv_x_mps\tkick_dv_z_mps\n"), std::string::npos);
+  run("rm -rf " + shell_quoted(folder));
+}
+
 TEST_F(Viewer, BadFloorGivesOneLineAndNoPage) {
   const auto boxes = table(read_file(stairs_floor));
   std::vector<std::string> text_cell = boxes[2];
