@@ -37,7 +37,7 @@ sample_args terrain.sh out-terrain "$@"
 # the reflex teacher and tested against as the two teachers are (Fisher, not
 # judged by the goal), e.g. extra_teachers=(terrain=terrain) for the terrain
 # teacher (robot::TerrainTeacher) once it is tuned.
-extra_teachers=()
+extra_teachers=(terrain=terrain)
 # The reflex methods' nets: their input count (lib/control/gait_io.h,
 # InputLayout: the first groups of sensor_groups(); 20 = the 12 angles, the 4
 # bumpers and the IMU's roll, pitch and their rates), the ode-teacher flags
@@ -46,6 +46,11 @@ extra_teachers=()
 reflex_inputs=20
 reflex_teacher_flags=(--imu)
 reflex_label_flags=--label-imu
+# The terrain teacher's nets (terrain-dart, terrain-dagger): they also feel
+# the paws' contact forces and the body's acceleration (27 inputs).
+terrain_inputs=27
+terrain_teacher_flags=(--sensors accel)
+terrain_label_flags="--label-sensors accel"
 # ------------------------------------------------------------------------------
 
 # The paper's training protocol (as samples/paper.sh), and this experiment's.
@@ -119,20 +124,25 @@ fresh_out terrain.sh
 } > "$out/seeds.tsv.tmp"
 mv "$out/seeds.tsv.tmp" "$out/seeds.tsv"
 
-log "1. teachers: $patterns patterns each ($split learning), the open-loop and the reflex teacher"
+log "1. teachers: $patterns patterns each ($split learning), the open-loop, the reflex and the terrain teacher"
 "$tools/ode-teacher" --patterns "$patterns" --split "$split" -o "$out/ellipse.pat" --test "$out/ellipse_gen.pat" \
   --summary "$out/ellipse_teacher.tsv" 2> "$out/ellipse_teacher.log"
 "$tools/ode-teacher" --teacher reflex "${reflex_teacher_flags[@]}" --patterns "$patterns" --split "$split" \
   -o "$out/reflex.pat" --test "$out/reflex_gen.pat" --summary "$out/reflex_teacher.tsv" 2> "$out/reflex_teacher.log"
+"$tools/ode-teacher" --teacher terrain "${terrain_teacher_flags[@]}" --patterns "$patterns" --split "$split" \
+  -o "$out/terrain.pat" --test "$out/terrain_gen.pat" --summary "$out/terrain_teacher.tsv" 2> "$out/terrain_teacher.log"
 
 log "2. DART: each teacher walks with ${command_noise} deg of command noise under ${#train_conditions[@]} conditions"
-for teacher in ellipse reflex; do dart_set "$teacher"; done
+for teacher in ellipse reflex terrain; do dart_set "$teacher"; done
 "$tools/elman-net" --inputs 16 --hidden 10 --outputs 12 --hidden-act Act_TanH --output-act Act_IdentityPlusBias \
   --name gait -o "$out/gait16.net"
 "$tools/elman-net" --inputs "$reflex_inputs" --hidden 10 --outputs 12 --hidden-act Act_TanH \
   --output-act Act_IdentityPlusBias --name gait -o "$out/gait$reflex_inputs.net"
 reflex_net=$out/gait$reflex_inputs.net
-export reflex_net
+"$tools/elman-net" --inputs "$terrain_inputs" --hidden 10 --outputs 12 --hidden-act Act_TanH \
+  --output-act Act_IdentityPlusBias --name gait -o "$out/gait$terrain_inputs.net"
+terrain_net=$out/gait$terrain_inputs.net
+export reflex_net terrain_net
 share_settings
 
 log "3. training: JE_Rprop, $cycles cycles, seeds $seeds: paper, dart, reflex-dart; selection"
@@ -145,12 +155,17 @@ parallel -j "$jobs" --halt soon,fail=1 '
           select_by_walks "$out/runs/dart-{2}" ;;
     reflex-dart) train "$out/runs/reflex-dart-{2}" "$reflex_net" "$out/dart_reflex.pat" "$out/reflex_gen.pat" {2}
                  select_by_walks "$out/runs/reflex-dart-{2}" ;;
-  esac' ::: paper dart reflex-dart ::: $seeds
+    terrain-dart) train "$out/runs/terrain-dart-{2}" "$terrain_net" "$out/dart_terrain.pat" "$out/terrain_gen.pat" {2}
+                  select_by_walks "$out/runs/terrain-dart-{2}" ;;
+  esac' ::: paper dart reflex-dart terrain-dart ::: $seeds
 
 log "4. DAgger: $dagger_rounds rounds per seed from reflex-dart's nets"
 # shellcheck disable=SC2086,SC2016
-parallel -j "$jobs" --halt soon,fail=1 \
-  'dagger {} reflex-dart "$reflex_net" "$out/reflex_gen.pat" "$out/dart_reflex.pat"' ::: $seeds
+parallel -j "$jobs" --halt soon,fail=1 '
+  case {1} in
+    reflex) dagger {2} reflex-dart "$reflex_net" "$out/reflex_gen.pat" "$out/dart_reflex.pat" reflex ;;
+    terrain) dagger {2} terrain-dart "$terrain_net" "$out/terrain_gen.pat" "$out/dart_terrain.pat" terrain ;;
+  esac' ::: reflex terrain ::: $seeds
 
 # The teachers' columns and what survival-table makes of them: the extra
 # teachers after the reflex teacher, each also a baseline of the Fisher tests.
@@ -164,15 +179,18 @@ for spec in "${extra_teachers[@]}"; do
   labels+=(--label "${spec%%=*}=${spec%%=*} teacher")
   against+=(--also-against "${spec%%=*}")
 done
-methods+=,paper,dart,reflex-dart,reflex-dagger
+methods+=,paper,dart,reflex-dart,reflex-dagger,terrain-dart,terrain-dagger
 labels+=(--label "paper=paper nets" --label "dart=DART nets" --label "reflex-dart=reflex DART nets ($reflex_inputs inputs)"
-         --label "reflex-dagger=reflex DAgger nets ($reflex_inputs inputs)")
+         --label "reflex-dagger=reflex DAgger nets ($reflex_inputs inputs)"
+         --label "terrain-dart=terrain DART nets ($terrain_inputs inputs)"
+         --label "terrain-dagger=terrain DAgger nets ($terrain_inputs inputs)")
 
 log "5. the table: $trials walks of $walk s per cell, seeds $table_seed on"
 "$here/robustness.sh" "$tools" "$out" --trials "$trials" --duration "$walk" --only "$table_conditions" --jobs "$jobs" \
   --seed "$table_seed" "${teacher_columns[@]}" --column "paper=$(nets_of paper)" \
   --column "dart=$(nets_of dart)" --column "reflex-dart=$(nets_of reflex-dart)" \
-  --column "reflex-dagger=$(nets_of reflex-dagger)"
+  --column "reflex-dagger=$(nets_of reflex-dagger)" --column "terrain-dart=$(nets_of terrain-dart)" \
+  --column "terrain-dagger=$(nets_of terrain-dagger)"
 
 log "6. terrain.tsv and terrain.md"
 "$tools/survival-table" "$out/robustness.tsv" --methods "$methods" "${labels[@]}" --baseline teacher \

@@ -8,6 +8,7 @@ namespace control {
 bool Disturbances::operator==(const Disturbances& o) const {
   return friction == o.friction && payload == o.payload && motor_scale == o.motor_scale &&
          floor_roughness == o.floor_roughness && stairs == o.stairs && ramp == o.ramp &&
+         flight_spread == o.flight_spread &&
          kick_speed == o.kick_speed && kick_every == o.kick_every && push_impulse == o.push_impulse && push_time == o.push_time &&
          push_every == o.push_every && sensor_noise_deg == o.sensor_noise_deg && imu_noise_deg == o.imu_noise_deg &&
          command_noise_deg == o.command_noise_deg;
@@ -22,6 +23,13 @@ double Disturbances::apply(std::uint64_t seed, robot::RobotModel& model, robot::
   s.terrain.rough.seed = seed;
   s.terrain.stairs = stairs;
   s.terrain.ramp = ramp;
+  if (stairs.rise != 0 || ramp.angle_deg != 0) {
+    if (!(flight_spread >= 0)) throw std::invalid_argument("the flight's spread must not be negative");
+    std::mt19937_64 rng(seed ^ 0xbb67ae8584caa73bULL);  // a stream of its own, as the kicks'
+    const double ahead = flight_spread * ((rng() >> 11) * 0x1.0p-53);
+    s.terrain.stairs.start += ahead;
+    s.terrain.ramp.start += ahead;
+  }
   const double duration = run.control_steps * run.control_step;
   s.kicks.clear();
   if (kick_speed != 0) {

@@ -20,6 +20,11 @@ struct Disturbances {
   double floor_roughness = 0;  // H, m: rough floor boxes up to H on the path; 0 = flat
   robot::Stairs stairs;        // rise 0 = none (terrain.h: a flight up and down ahead)
   robot::Ramp ramp;            // angle 0 = none (a ramp up and down ahead)
+  // The flight's (stairs' or ramp's) start moved ahead by a distance drawn
+  // from the seed, uniform in [0, flight_spread): one stride (2l = 0.3 m), so
+  // that the paws meet the first riser at any phase of the gait and the 40
+  // walks of a cell are not one walk 40 times.
+  double flight_spread = 0.3;  // m
   // A lateral push of this impulse (N·s along +z) at push_time (gait time, s),
   // or, without a time, at one drawn from the trial's seed.
   std::optional<double> push_impulse;
@@ -42,7 +47,7 @@ struct Disturbances {
   bool nominal() const { return *this == Disturbances{}; }
 
   // Puts them into a trial's model and run options; `seed` lays the rough
-  // floor and draws the push time (in the middle half of the walk: the gait
+  // floor, draws the flight's start, the push time (in the middle half of the walk: the gait
   // established, time left to fall) and the kicks' velocities. Returns the (first) push time, < 0 for
   // none. Sensor, IMU and command noise are the controller's to apply
   // (NetGaitControllerOptions, RolloutOptions).

@@ -54,6 +54,7 @@ TrialResult run_one(const WalkSetup& setup, const std::vector<GaitNet>& nets, co
   if (needs(ControllerKind::Reflex)) reflex.emplace(model, setup.teacher, setup.reflex);
   std::optional<robot::TerrainTeacher> terrain;
   if (needs(ControllerKind::Terrain)) terrain.emplace(model, setup.teacher, setup.terrain_reflex);
+  if (spec.kind == ControllerKind::Terrain) run.start_pose = terrain->start_pose();  // its own crouched ellipse
   auto teacher_of = [&](ControllerKind kind) -> robot::GaitController* {
     if (kind == ControllerKind::Reflex) return &*reflex;
     if (kind == ControllerKind::Terrain) return &*terrain;

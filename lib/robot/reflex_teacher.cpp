@@ -27,6 +27,19 @@ double posture_offset(const ReflexOptions& reflex, const Imu& imu, int leg) {
                     reflex.max_offset);
 }
 
+PawPoint reflex_paw(const ReflexOptions& reflex, const Observation& obs, int leg, double phase, PawPoint p,
+                    TouchdownState& state) {
+  p.y += reflex_weight(phase) * posture_offset(reflex, obs.imu, leg);
+  if (phase < 0.5) {
+    state.touchdown_y.reset();
+  } else if (reflex.touchdown) {
+    if (phase > 0.75 && obs.bumpers[leg] && !state.touchdown_y) state.touchdown_y = state.last_y;
+    if (state.touchdown_y) p.y = std::max(p.y, *state.touchdown_y);
+  }
+  state.last_y = p.y;
+  return p;
+}
+
 ReflexTeacher::ReflexTeacher(const RobotModel& model, const TeacherOptions& teacher, const ReflexOptions& reflex)
     : teacher_(teacher), reflex_(reflex), gait_(teacher.gait), ik_(model, closed_form(teacher.ik)) {
   if (!(reflex.roll_gain >= 0 && reflex.pitch_gain >= 0 && reflex.rate_time >= 0 && reflex.max_offset >= 0))
@@ -48,25 +61,14 @@ ReflexTeacher::ReflexTeacher(const RobotModel& model, const TeacherOptions& teac
         }
       }
     }
-  for (int leg = 0; leg < kLegs; ++leg) last_y_[leg] = gait_.paw_target(leg, 0).y;
+  for (int leg = 0; leg < kLegs; ++leg) legs_[leg].last_y = gait_.paw_target(leg, 0).y;
 }
 
 Angles ReflexTeacher::targets(const Observation& obs) {
   const double t = obs.time;
   std::array<PawPoint, kLegs> paws;
-  for (int leg = 0; leg < kLegs; ++leg) {
-    PawPoint p = gait_.paw_target(leg, t);
-    const double phase = gait_.phase(leg, t);
-    p.y += reflex_weight(phase) * posture_offset(reflex_, obs.imu, leg);
-    if (phase < 0.5) {
-      touchdown_y_[leg].reset();
-    } else if (reflex_.touchdown) {
-      if (phase > 0.75 && obs.bumpers[leg] && !touchdown_y_[leg]) touchdown_y_[leg] = last_y_[leg];
-      if (touchdown_y_[leg]) p.y = std::max(p.y, *touchdown_y_[leg]);
-    }
-    paws[leg] = p;
-    last_y_[leg] = p.y;
-  }
+  for (int leg = 0; leg < kLegs; ++leg)
+    paws[leg] = reflex_paw(reflex_, obs, leg, gait_.phase(leg, t), gait_.paw_target(leg, t), legs_[leg]);
   try {
     return solve_legs(ik_, paws, t, teacher_.max_sole_error, statistics_);
   } catch (const std::domain_error&) {

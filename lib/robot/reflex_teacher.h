@@ -42,6 +42,17 @@ double posture_offset(const ReflexOptions& reflex, const Imu& imu, int leg);
 // the targets have no jump.
 double reflex_weight(double phase);
 
+// A leg's memory between control steps for the touchdown rule.
+struct TouchdownState {
+  std::optional<double> touchdown_y;  // m, held until stance
+  double last_y = 0;                  // m, last target height
+};
+// The reflex paw target of `leg` at `phase` from its `nominal` (the gait's):
+// the posture offset, then, in the descending swing, the height where the
+// bumper closed held (ReflexOptions::touchdown). Updates `state`.
+PawPoint reflex_paw(const ReflexOptions& reflex, const Observation& observation, int leg, double phase,
+                    PawPoint nominal, TouchdownState& state);
+
 class ReflexTeacher : public GaitController {
  public:
   // Throws std::invalid_argument when the gait, or the gait with the paws
@@ -59,8 +70,7 @@ class ReflexTeacher : public GaitController {
   Ik ik_;
   Angles start_pose_{};
   IkStatistics statistics_;
-  std::array<std::optional<double>, kLegs> touchdown_y_;  // m, held until stance
-  std::array<double, kLegs> last_y_{};                    // m, last target height
+  std::array<TouchdownState, kLegs> legs_{};
 };
 
 }  // namespace robot

@@ -234,6 +234,7 @@ Attitude attitude(const Pose& pose);
 struct Imu {
   double roll = 0, pitch = 0;            // rad, as attitude()
   double roll_rate = 0, pitch_rate = 0;  // rad/s, positive in the direction of roll and pitch
+  double yaw = 0;  // rad, heading as attitude() (toward the left positive): a gyro's integral
 };
 Imu body_imu(const Simulation& sim);
 

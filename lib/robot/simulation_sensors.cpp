@@ -80,7 +80,7 @@ Imu body_imu(const Simulation& sim) {
   // up) a left-hand one about the left axis (body +z).
   const double roll_rate = -(w[0] * R[0] + w[1] * R[3] + w[2] * R[6]);
   const double pitch_rate = -(w[0] * R[2] + w[1] * R[5] + w[2] * R[8]);
-  return {a.roll, a.pitch, roll_rate, pitch_rate};
+  return {a.roll, a.pitch, roll_rate, pitch_rate, a.yaw};
 }
 
 }  // namespace robot

@@ -1,22 +1,19 @@
 #pragma once
-// A blind teacher for uneven ground (issue 23): the reflex teacher's posture
-// reflex (reflex_teacher.h) with the reflexes stairs, ramps and rough floors
-// call for, using only what the robot senses (bumpers, IMU), no terrain map:
+// A blind teacher for uneven ground (issue 23): the reflex teacher's rules
+// (reflex_teacher.h: posture offsets from the IMU, touchdown on contact) on a
+// crouched gait, and a heading reflex, using only what the robot senses (no
+// terrain map):
 //
-//  - Stance height from touchdown: a paw whose bumper closes in the
-//    descending half of its swing stops there, and its stance starts at that
-//    height; the held offset then relaxes to the nominal stance height over
-//    `relax` of the stance, so that the body rises onto a step (or sinks off
-//    one) gradually instead of in one control step.
-//  - Stepping down: a paw that ends its swing without contact goes on down at
-//    step_down_speed until its bumper closes (at most max_step_down), and
-//    relaxes from there.
-//  - Swing height: `swing_extra` higher than the ellipse's at the top of the
-//    swing, so that a paw clears a riser it does not know about.
-//  - Pitch levelled by the hind legs: besides the posture reflex, the rear
-//    stance paws move down (the legs extend) by rear_pitch_gain per radian of
-//    nose-up pitch, up to rear_max_offset.
-// Every choice was measured on tuning seeds (docs/terrain.md).
+//  - A crouched ellipse of its own (y0, height, in place of the gait's): the
+//    body 3 cm lower leaves the legs room to extend onto lower ground and
+//    lowers the centre of mass; the knees' limits then cap the swing height
+//    at 5.5 cm (y0 + height >= -21.5 cm).
+//  - Heading: a paw's stride (its x about the ellipse centre x0) is scaled by
+//    1 + side · clamp(heading_gain · yaw, ±max_heading_scale), side = +1 for
+//    the left legs and -1 for the right, so that a body turned left takes
+//    longer strides on the left and turns back. A trot's first paw on a ramp
+//    or a step yaws the body, which then walks along the flight, not over it.
+// Which rules help and which do not is measured in docs/terrain.md.
 #include <array>
 
 #include "lib/robot/reflex_teacher.h"
@@ -24,45 +21,31 @@
 namespace robot {
 
 struct TerrainReflexOptions {
-  ReflexOptions posture;          // roll/pitch reflex (the reflex teacher's defaults); its touchdown unused
-  double relax = 1.0;             // share of the stance over which a held offset returns to 0
-  double step_down_speed = 0.05;  // m/s
-  double max_step_down = 0.06;    // m below the nominal stance height
-  double swing_extra = 0.02;      // m, added to the swing height h at the top
-  double rear_pitch_gain = 0.1;   // m per rad of pitch, hind legs only
-  double rear_max_offset = 0.04;  // m
+  double y0 = -0.27;     // m, the ellipse centre below the hip (the paper's -0.30)
+  double height = 0.055; // m, the swing height (the paper's 0.085)
+  ReflexOptions posture{0.12, 0.05, 0.1, 0.03, true};  // roll gain 0.12 m/rad, largest offset 3 cm (docs/terrain.md)
+  double heading_gain = 0;         // stride share per rad of yaw (off: docs/terrain.md)
+  double max_heading_scale = 0.5;  // largest share
 };
 
 class TerrainTeacher : public GaitController {
  public:
-  // Throws std::invalid_argument for negative options or posture offsets
-  // the legs cannot follow (as ReflexTeacher). The other offsets are cut to
-  // the legs' reach step by step.
+  // `teacher` with the options' y0 and height. Throws std::invalid_argument
+  // for negative options, a heading scale of 1 or more, or offsets and
+  // strides the legs cannot follow.
   TerrainTeacher(const RobotModel& model, const TeacherOptions& teacher, const TerrainReflexOptions& options);
   Angles targets(const Observation& observation) override;
-  const Angles& start_pose() const { return start_pose_; }
+  const Angles& start_pose() const { return start_pose_; }  // of the crouched ellipse
   const IkStatistics& statistics() const { return statistics_; }
 
  private:
-  // The paw's height offset (m) from the touchdown and step-down rules at
-  // `phase`, updating the leg's state.
-  double contact_offset(int leg, double phase, bool bumper, double swing_y, double dt);
-
-  RobotModel model_;
   TeacherOptions teacher_;
   TerrainReflexOptions options_;
   Gait gait_;
   Ik ik_;
   Angles start_pose_{};
   IkStatistics statistics_;
-  struct LegState {
-    bool touched = true;   // contact came in this swing or stance
-    double held = 0;       // m, offset at contact (relative to the nominal stance height)
-    double last_y = 0;     // m, last target height
-    double last_phase = 0;
-    double last_time = 0;
-  };
-  std::array<LegState, kLegs> legs_{};
+  std::array<TouchdownState, kLegs> legs_{};
 };
 
 }  // namespace robot

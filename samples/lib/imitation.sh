@@ -70,12 +70,16 @@ each_line() {
 
 # dart_data TEACHER SEED FLAGS... -> patterns on stdout: the teacher walks
 # with command noise, labelled with its clean targets (a reflex teacher's
-# with the IMU inputs and whatever reflex_label_flags adds).
+# with the inputs reflex_label_flags adds, the terrain teacher's with
+# terrain_label_flags').
 dart_data() {
   local teacher=$1 seed=$2 labels=()
   shift 2
   # shellcheck disable=SC2206
-  [ "$teacher" = reflex ] && labels=($reflex_label_flags)
+  case $teacher in
+    reflex) labels=($reflex_label_flags) ;;
+    terrain) labels=(${terrain_label_flags:-}) ;;
+  esac
   "$tools/ode-runner" --controller "$teacher" "${labels[@]}" --command-noise "$command_noise" --trials "$dart_trials" \
     --duration "$dart_walk" --seed "$seed" "$@" --label-patterns - 2> /dev/null
 }
@@ -126,17 +130,18 @@ select_by_walks() {
   [ -f "$1/selected.net" ] || cp "$1/best.net" "$1/selected.net"
 }
 
-# dagger SEED FROM NET GEN DATA: DAgger from runs/FROM-SEED/selected.net into
-# runs/reflex-dagger-SEED: round r walks the last round's net (beta = 0.5^r)
-# under each line of dagger_text (seed SEED + 10 r) with the reflex teacher
-# labelling, aggregates the patterns (DATA first), retrains NET from scratch
-# on them; then the last round's checkpoints are picked by walks.
+# dagger SEED FROM NET GEN DATA [TEACHER]: DAgger from runs/FROM-SEED/selected.net
+# into runs/TEACHER-dagger-SEED: round r walks the last round's net (beta =
+# 0.5^r) under each line of dagger_text (seed SEED + 10 r) with TEACHER
+# (default reflex) labelling, aggregates the patterns (DATA first), retrains
+# NET from scratch on them; then the last round's checkpoints are picked by walks.
 dagger() {
-  local seed=$1 dir=$out/runs/reflex-dagger-$1 gen=$4 data=$5 r beta net parts
+  local seed=$1 teacher=${6:-reflex} gen=$4 data=$5 r beta net parts
+  local dir=$out/runs/$teacher-dagger-$1
   net=$out/runs/$2-$seed/selected.net
   mkdir -p "$dir"
   dagger_one() {
-    "$tools/ode-runner" "$net" --labels-from reflex --beta "$beta" --context-init 0.2 --threads 1 \
+    "$tools/ode-runner" "$net" --labels-from "$teacher" --beta "$beta" --context-init 0.2 --threads 1 \
       --duration "$dagger_walk" --seed $(($2 + 10 * r)) "${flags[@]}" --label-patterns "$dir/round${r}_$1.pat" \
       2> /dev/null
     parts+=("$dir/round${r}_$1.pat")
@@ -160,7 +165,7 @@ dagger() {
 share_settings() {
   export tools out learn_params init_params test_interval cycles save_every first_checkpoint select_walk \
     select_trials select_seed select_conditions_text command_noise dart_walk dart_trials dagger_rounds dagger_walk \
-    dagger_text reflex_label_flags
+    dagger_text reflex_label_flags terrain_label_flags
   export -f train late_checkpoints select_by_distance select_by_walks dagger each_line
 }
 

@@ -55,6 +55,7 @@ const NumberOption kNumbers[] = {
   {"ramp", "a ramp ahead, up, a level top, down: slope (deg; 0 = none)", 1, [](WalkSetup& s) -> double& { return s.disturbances.ramp.angle_deg; }},
   {"ramp-run", "ramp: horizontal length of each slope (cm)", 100, [](WalkSetup& s) -> double& { return s.disturbances.ramp.run; }},
   {"ramp-top", "ramp: length of the level top (cm)", 100, [](WalkSetup& s) -> double& { return s.disturbances.ramp.top; }},
+  {"flight-spread", "stairs and ramp: their start moved ahead by up to this, drawn from the seed (cm)", 100, [](WalkSetup& s) -> double& { return s.disturbances.flight_spread; }},
   {"ramp-start", "ramp: its foot this far ahead of the body centre's start (cm)", 100, [](WalkSetup& s) -> double& { return s.disturbances.ramp.start; }},
   {"kick", "every --kick-every s, set the body's horizontal velocity to one drawn uniformly in [-V, V] per axis (m/s; 0 = none)", 1, [](WalkSetup& s) -> double& { return s.disturbances.kick_speed; }},
   {"kick-every", "seconds between kicks (the first at this gait time)", 1, [](WalkSetup& s) -> double& { return s.disturbances.kick_every; }},
@@ -64,15 +65,14 @@ const NumberOption kNumbers[] = {
   {"reflex-pitch-gain", "reflex teacher: stance paw height per body pitch (m/rad)", 1, [](WalkSetup& s) -> double& { return s.reflex.pitch_gain; }},
   {"reflex-rate-time", "reflex teacher: weight of roll and pitch rates (s)", 1, [](WalkSetup& s) -> double& { return s.reflex.rate_time; }},
   {"reflex-max-offset", "reflex teacher: largest stance paw offset (cm)", 100, [](WalkSetup& s) -> double& { return s.reflex.max_offset; }},
+  {"terrain-y0", "terrain teacher: its ellipse centre y relative to the hip (cm)", 100, [](WalkSetup& s) -> double& { return s.terrain_reflex.y0; }},
+  {"terrain-height", "terrain teacher: its swing height (cm)", 100, [](WalkSetup& s) -> double& { return s.terrain_reflex.height; }},
   {"terrain-roll-gain", "terrain teacher: stance paw height per body roll (m/rad)", 1, [](WalkSetup& s) -> double& { return s.terrain_reflex.posture.roll_gain; }},
   {"terrain-pitch-gain", "terrain teacher: stance paw height per body pitch, every leg (m/rad)", 1, [](WalkSetup& s) -> double& { return s.terrain_reflex.posture.pitch_gain; }},
   {"terrain-max-offset", "terrain teacher: largest posture offset (cm)", 100, [](WalkSetup& s) -> double& { return s.terrain_reflex.posture.max_offset; }},
-  {"terrain-relax", "terrain teacher: share of the stance over which a touchdown height returns to the nominal one", 1, [](WalkSetup& s) -> double& { return s.terrain_reflex.relax; }},
-  {"terrain-step-down-speed", "terrain teacher: descent of a paw that found no floor at the end of its swing (cm/s)", 100, [](WalkSetup& s) -> double& { return s.terrain_reflex.step_down_speed; }},
-  {"terrain-max-step-down", "terrain teacher: its largest descent below the stance height (cm)", 100, [](WalkSetup& s) -> double& { return s.terrain_reflex.max_step_down; }},
-  {"terrain-swing-extra", "terrain teacher: added to the swing height at its top (cm)", 100, [](WalkSetup& s) -> double& { return s.terrain_reflex.swing_extra; }},
-  {"terrain-rear-pitch-gain", "terrain teacher: hind paws down per nose-up pitch (m/rad)", 1, [](WalkSetup& s) -> double& { return s.terrain_reflex.rear_pitch_gain; }},
-  {"terrain-rear-max-offset", "terrain teacher: largest hind-leg pitch offset (cm)", 100, [](WalkSetup& s) -> double& { return s.terrain_reflex.rear_max_offset; }},
+  {"terrain-rate-time", "terrain teacher: weight of roll and pitch rates (s)", 1, [](WalkSetup& s) -> double& { return s.terrain_reflex.posture.rate_time; }},
+  {"terrain-heading-gain", "terrain teacher: stride share per rad of yaw, left longer when turned left", 1, [](WalkSetup& s) -> double& { return s.terrain_reflex.heading_gain; }},
+  {"terrain-max-heading", "terrain teacher: largest stride share of the heading reflex", 1, [](WalkSetup& s) -> double& { return s.terrain_reflex.max_heading_scale; }},
 };
 
 const CountOption kCounts[] = {
@@ -161,7 +161,8 @@ WalkSetup setup(const po::variables_map& vm) {
   if (d.stairs.rise > 0 && !(d.stairs.tread > 0)) throw cli::UsageError("--stairs-tread must be positive");
   if (d.stairs.rise > 0 && !(d.stairs.steps >= 1 && d.stairs.steps <= 100))
     throw cli::UsageError("--stairs-steps must be in 1..100");
-  if (!(d.stairs.start >= 0) || !(d.ramp.start >= 0)) throw cli::UsageError("--stairs-start and --ramp-start must not be negative");
+  if (!(d.stairs.start >= 0) || !(d.ramp.start >= 0) || !(d.flight_spread >= 0))
+    throw cli::UsageError("--stairs-start, --ramp-start and --flight-spread must not be negative");
   if (!(d.ramp.angle_deg >= 0 && d.ramp.angle_deg < 45)) throw cli::UsageError("--ramp must be in [0, 45) deg");
   if (d.ramp.angle_deg > 0 && !(d.ramp.run > 0 && d.ramp.top >= 0))
     throw cli::UsageError("--ramp-run must be positive and --ramp-top not negative");
