@@ -34,7 +34,7 @@ TerrainTeacher::TerrainTeacher(const RobotModel& model, const TeacherOptions& te
     throw std::invalid_argument("terrain reflex: the heading gain must not be negative and its largest scale in [0, 1)");
   const ReflexTeacher posture(model, teacher_, options.posture);  // checks the gait and the posture offsets
   start_pose_ = posture.start_pose();
-  const double m = options.max_heading_scale, dy = options.posture.max_offset;
+  const double m = options.heading_gain > 0 ? options.max_heading_scale : 0, dy = options.posture.max_offset;
   const int samples = 200;
   for (int leg = 0; leg < kLegs; ++leg)
     for (int i = 0; i < samples; ++i) {

@@ -6,7 +6,9 @@
 
 #include <cmath>
 
+#include <algorithm>
 #include <functional>
+#include <stdexcept>
 #include <vector>
 
 namespace {
@@ -22,6 +24,7 @@ TEST(Disturbances, EveryFieldDepartsFromTheNominalWalk) {
       [](Disturbances& d) { d.sensor_noise_deg = 2; },  [](Disturbances& d) { d.stairs.rise = 0.04; },
       [](Disturbances& d) { d.stairs.tread = 0.3; },    [](Disturbances& d) { d.ramp.angle_deg = 5; },
       [](Disturbances& d) { d.kick_speed = 1; },        [](Disturbances& d) { d.kick_every = 10; },
+      [](Disturbances& d) { d.flight_spread = 0; },
   };
   for (std::size_t i = 0; i < changes.size(); ++i) {
     Disturbances d;
@@ -105,6 +108,48 @@ TEST(Disturbances, TerrainGoesIntoTheSimulationsTerrain) {
   EXPECT_EQ(run.simulation.terrain.stairs.rise, 0.04);
   EXPECT_EQ(run.simulation.terrain.stairs.steps, 3);
   EXPECT_EQ(run.simulation.terrain.ramp.angle_deg, 10);
+}
+
+// The flight starts up to one stride further ahead, by the seed alone; a
+// flat walk's terrain is left as it was.
+TEST(Disturbances, TheFlightsStartIsDrawnFromTheSeedWithinTheSpread) {
+  Disturbances d;
+  d.stairs.rise = 0.04;
+  robot::RobotModel model;
+  robot::RunOptions run;
+  std::vector<double> starts;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    d.apply(seed, model, run);
+    const double start = run.simulation.terrain.stairs.start;
+    EXPECT_GE(start, 0.5);
+    EXPECT_LT(start, 0.5 + 0.3);
+    starts.push_back(start);
+  }
+  const auto [lo, hi] = std::minmax_element(starts.begin(), starts.end());
+  EXPECT_LT(*lo, 0.55);  // the whole stride is used
+  EXPECT_GT(*hi, 0.75);
+  d.apply(7, model, run);
+  const double seven = run.simulation.terrain.stairs.start;
+  d.apply(7, model, run);
+  EXPECT_EQ(run.simulation.terrain.stairs.start, seven);  // the same seed, the same flight
+  d.flight_spread = 0;
+  d.apply(7, model, run);
+  EXPECT_EQ(run.simulation.terrain.stairs.start, 0.5);
+  // Kicks and pushes of a seed do not move with the flight.
+  Disturbances kicked;
+  kicked.kick_speed = 1;
+  run.control_steps = 1200;
+  kicked.apply(7, model, run);
+  const auto kicks = run.simulation.kicks;
+  kicked.stairs.rise = 0.04;
+  kicked.apply(7, model, run);
+  EXPECT_EQ(run.simulation.kicks[0].velocity, kicks[0].velocity);
+  Disturbances ramp;
+  ramp.ramp.angle_deg = 10;
+  ramp.apply(7, model, run);
+  EXPECT_EQ(run.simulation.terrain.ramp.start, seven);  // the same draw for either flight
+  ramp.flight_spread = -0.1;
+  EXPECT_THROW(ramp.apply(7, model, run), std::invalid_argument);
 }
 
 // legged_gym's rule: at kick_every, 2 kick_every, ... (not at the walk's

@@ -90,6 +90,31 @@ TEST(Trials, DisturbancesAreReproducibleForASeedAndIndependentOfThreads) {
   EXPECT_LE(serial[0].push_time, 9.0);
 }
 
+// The terrain columns' walks (a drawn flight, drawn kicks, the terrain
+// teacher) are the same walks whatever the number of threads.
+TEST(Trials, TerrainWalksAreIndependentOfThreads) {
+  control::WalkSetup setup = short_setup(20);
+  setup.disturbances.stairs.rise = 0.04;
+  setup.disturbances.kick_speed = 0.5;
+  setup.disturbances.kick_every = 5;
+  std::vector<control::TrialSpec> specs;
+  for (std::uint64_t seed : {5, 6, 7})
+    for (auto kind : {control::ControllerKind::Terrain, control::ControllerKind::Reflex})
+      specs.push_back({kind, -1, 0, seed});
+  control::TrialOptions options;
+  options.record = true;
+  options.threads = 1;
+  const auto serial = control::run_trials(setup, {}, specs, options);
+  options.threads = 2;
+  const auto parallel = control::run_trials(setup, {}, specs, options);
+  for (std::size_t i = 0; i < specs.size(); ++i) {
+    EXPECT_EQ(serial[i].trajectory, parallel[i].trajectory) << i;
+    EXPECT_EQ(serial[i].floor, parallel[i].floor) << i;
+    EXPECT_EQ(serial[i].summary.kicks.size(), 3u) << i;
+  }
+  EXPECT_NE(serial[0].floor, serial[2].floor);  // the seed moves the flight
+}
+
 TEST(OdeRunner, RefusesANetOfTheWrongShapeWithOneLine) {
   const std::string dir = test_support::temp_dir();
   ASSERT_EQ(run(tool_path("elman-net") + " --inputs 2 --hidden 3 --outputs 1 -o " + dir + "/small.net").exit_code, 0);
