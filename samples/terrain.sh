@@ -15,13 +15,16 @@
 #                  inputs (the IMU's among them)
 #   reflex-dagger  reflex-dart's nets, then DAgger rounds under the training
 #                  conditions, the reflex teacher labelling
+#   terrain        the terrain teacher (ode-runner --controller terrain)
+#   terrain-dart, terrain-dagger  the same with the terrain teacher, nets
+#                  with terrain_inputs inputs (IMU, contact forces, acceleration)
 #
 #   samples/terrain.sh [BUILD_DIR [OUT_DIR]] [--reduced]
 #
 # Writes OUT_DIR (default out-terrain)/terrain.tsv (method, disturbance,
 # trials, survived, walked, mean_distance_m, crossed: the walks over the
 # whole flight, NA without stairs or a ramp), terrain.md (the tables with 95%
-# Wilson intervals, one-sided Fisher tests against both teachers, the goal
+# Wilson intervals, one-sided Fisher tests against the teachers, the goal
 # and the seeds), seeds.tsv (purpose, first, last: every seed range used)
 # and every file in between. --reduced: a small, fast version of every step
 # (for CI; its walks are too short to reach the flights).
@@ -145,7 +148,7 @@ terrain_net=$out/gait$terrain_inputs.net
 export reflex_net terrain_net
 share_settings
 
-log "3. training: JE_Rprop, $cycles cycles, seeds $seeds: paper, dart, reflex-dart; selection"
+log "3. training: JE_Rprop, $cycles cycles, seeds $seeds: paper, dart, reflex-dart, terrain-dart; selection"
 # shellcheck disable=SC2086,SC2016
 parallel -j "$jobs" --halt soon,fail=1 '
   case {1} in
@@ -159,7 +162,7 @@ parallel -j "$jobs" --halt soon,fail=1 '
                   select_by_walks "$out/runs/terrain-dart-{2}" ;;
   esac' ::: paper dart reflex-dart terrain-dart ::: $seeds
 
-log "4. DAgger: $dagger_rounds rounds per seed from reflex-dart's nets"
+log "4. DAgger: $dagger_rounds rounds per seed from reflex-dart's and terrain-dart's nets"
 # shellcheck disable=SC2086,SC2016
 parallel -j "$jobs" --halt soon,fail=1 '
   case {1} in
@@ -222,6 +225,9 @@ Methods (as \`samples/beyond.sh\`, trained on data that includes the new conditi
 - **reflex DART nets**: the same with the reflex teacher and $reflex_inputs-input nets.
 - **reflex DAgger nets**: reflex DART's nets, then $dagger_rounds DAgger round(s) under the same
   training conditions (beta = 0.5^round), the reflex teacher labelling; picked as DART's.
+- **terrain DART nets**, **terrain DAgger nets**: the same with the terrain teacher
+  (robot::TerrainTeacher: the reflex teacher's rules on a crouched ellipse of its own) and
+  $terrain_inputs-input nets (the IMU, each paw's contact force, the body's acceleration).
 
 ## Seeds
 
