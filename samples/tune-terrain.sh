@@ -20,8 +20,10 @@ fi
 flags=()
 IFS=, read -ra names <<< "$conditions"
 for c in "${names[@]}"; do flags+=(--condition "$c"); done
-"$build/tools/ode-runner" --controller "$controller" "$@" "${flags[@]}" --trials "$n" --seed 1 --duration 60 \
-  --summary - 2> /dev/null |
+# The walks first, so that a refused option stops here with ode-runner's line.
+walks=$("$build/tools/ode-runner" --controller "$controller" "$@" "${flags[@]}" --trials "$n" --seed 1 --duration 60 \
+  --summary - 2> /dev/null) || { "$build/tools/ode-runner" --controller "$controller" "$@" --duration 0.1 > /dev/null; exit 1; }
+printf '%s\n' "$walks" |
   awk -F'\t' -v n="$n" -v conditions="$conditions" '
     BEGIN { split(conditions, name, ",") }
     NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i; next }
