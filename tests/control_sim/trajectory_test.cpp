@@ -45,7 +45,7 @@ Recorded read_recorded(const std::string& path) {
 TEST(TrajectoryKicks, AWalkWithKicksHasAKickRowAtEachMultipleOfTheInterval) {
   const std::string dir = test_support::temp_dir();
   // 31 s: kicks at 15 and 30 s, mild enough (0.3 m/s) that the walk goes on.
-  const auto walk = run(tool_path("ode-runner") + " --controller ellipse --duration 31 --kick 0.3 --stairs 4 --record " +
+  const auto walk = run(tool_path("ode-runner") + " --controller ellipse --duration 31 --kick 0.3 --stairs 4 --flight-spread 0 --record " +
                         dir + "/walk.tsv --record-floor " + dir + "/floor.tsv");
   ASSERT_EQ(walk.exit_code, 0) << walk.err;
   const Recorded r = read_recorded(dir + "/walk.tsv");

@@ -74,7 +74,8 @@ TEST_F(TerrainPipeline, OneRowPerMethodAndDisturbanceCrossedWhereThereIsAFlight)
   const Rows table = tsv_rows(read_file(terrain_out + "/terrain.tsv"));
   ASSERT_EQ(table.at(0), (std::vector<std::string>{"method", "disturbance", "trials", "survived", "walked",
                                                     "mean_distance_m", "crossed"}));
-  const std::vector<std::string> methods{"teacher", "reflex", "paper", "dart", "reflex-dart", "reflex-dagger"};
+  const std::vector<std::string> methods{"teacher", "reflex",      "terrain",       "paper",         "dart",
+                                         "reflex-dart", "reflex-dagger", "terrain-dart", "terrain-dagger"};
   const std::vector<std::string> disturbances{
       "none",        "push 7 N s",  "rough floor 1 cm", "rough floor 2 cm", "rough floor 3 cm",
       "rough floor 5 cm", "stairs 2 cm", "stairs 4 cm", "stairs 6 cm", "ramp 5 deg",
@@ -96,7 +97,7 @@ TEST_F(TerrainPipeline, OneRowPerMethodAndDisturbanceCrossedWhereThereIsAFlight)
       }
     }
   const std::string md = read_file(terrain_out + "/terrain.md");
-  for (const char* part : {"| disturbance | half-ellipse teacher | reflex teacher | paper nets | DART nets |",
+  for (const char* part : {"| disturbance | half-ellipse teacher | reflex teacher | terrain teacher | paper nets | DART nets |",
                            "## Crossing the flight", "Surviving more often than half-ellipse teacher",
                            "Surviving more often than reflex teacher", "Crossing more often than reflex teacher",
                            "## Goal", "Best method: ", "## Seeds", "| table | 5001 | 5002 |"})

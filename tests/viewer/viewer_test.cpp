@@ -86,7 +86,7 @@ class Viewer : public ::testing::Test {
     build_err = build.err;
     // Stairs of 4 cm 0.5 m ahead and kicks at 2 and 4 s.
     const auto stairs = run(shell_quoted(test_support::tool_path("ode-runner")) +
-                            " --controller ellipse --duration 6 --stairs 4 --kick 0.5 --kick-every 2 --record " +
+                            " --controller ellipse --duration 6 --stairs 4 --flight-spread 0 --kick 0.5 --kick-every 2 --record " +
                             shell_quoted(stairs_walk) + " --record-floor " + shell_quoted(stairs_floor));
     const auto stairs_build = run(shell_quoted(script) + " --floor " + shell_quoted(stairs_floor) + " " +
                                   shell_quoted(stairs_walk) + " " + shell_quoted(stairs_page) + " " +
