@@ -163,7 +163,8 @@ po::options_description own_options() {
      "context units start from the net file's activations ('file', as SNNS) or from VALUE (the paper's 0.2)")
     ("sensor-noise", po::value<double>()->default_value(0), "Gaussian SD (deg) on the angles the net sees")
     ("imu-noise", po::value<double>()->default_value(0),
-     "Gaussian SD on the IMU a 20-input net sees (deg on roll and pitch, deg/s on their rates)")
+     "Gaussian SD on the IMU a net of 20 or more inputs sees (deg on roll and pitch, deg/s on their rates; "
+     "as a tilt of the accelerometer's direction for 27 inputs)")
     ("label-patterns", po::value<std::string>(),
      "write every visited state with the teacher's label as SNNS patterns, all walks in trial order, each up to "
      "a fall (DAgger with a net, DART with a teacher and --command-noise)")
