@@ -40,6 +40,19 @@ PawPoint reflex_paw(const ReflexOptions& reflex, const Observation& obs, int leg
   return p;
 }
 
+Angles solve_reflex_paws(Ik& ik, const Gait& gait, const std::array<PawPoint, kLegs>& paws, double t,
+                         double max_sole_error, IkStatistics& statistics) {
+  try {
+    return solve_legs(ik, paws, t, max_sole_error, statistics);
+  } catch (const std::domain_error&) {
+    // Only a held touchdown height can leave the legs' reach (the offsets
+    // were checked): the ellipse then.
+    std::array<PawPoint, kLegs> nominal;
+    for (int leg = 0; leg < kLegs; ++leg) nominal[leg] = gait.paw_target(leg, t);
+    return solve_legs(ik, nominal, t, max_sole_error, statistics);
+  }
+}
+
 ReflexTeacher::ReflexTeacher(const RobotModel& model, const TeacherOptions& teacher, const ReflexOptions& reflex)
     : teacher_(teacher), reflex_(reflex), gait_(teacher.gait), ik_(model, closed_form(teacher.ik)) {
   if (!(reflex.roll_gain >= 0 && reflex.pitch_gain >= 0 && reflex.rate_time >= 0 && reflex.max_offset >= 0))
@@ -69,14 +82,7 @@ Angles ReflexTeacher::targets(const Observation& obs) {
   std::array<PawPoint, kLegs> paws;
   for (int leg = 0; leg < kLegs; ++leg)
     paws[leg] = reflex_paw(reflex_, obs, leg, gait_.phase(leg, t), gait_.paw_target(leg, t), legs_[leg]);
-  try {
-    return solve_legs(ik_, paws, t, teacher_.max_sole_error, statistics_);
-  } catch (const std::domain_error&) {
-    // Only a touchdown height held while the paw moves on can leave the
-    // legs' reach (the offsets were checked): the ellipse then.
-    for (int leg = 0; leg < kLegs; ++leg) paws[leg] = gait_.paw_target(leg, t);
-    return solve_legs(ik_, paws, t, teacher_.max_sole_error, statistics_);
-  }
+  return solve_reflex_paws(ik_, gait_, paws, t, teacher_.max_sole_error, statistics_);
 }
 
 }  // namespace robot

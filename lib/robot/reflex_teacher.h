@@ -52,6 +52,10 @@ struct TouchdownState {
 // bumper closed held (ReflexOptions::touchdown). Updates `state`.
 PawPoint reflex_paw(const ReflexOptions& reflex, const Observation& observation, int leg, double phase,
                     PawPoint nominal, TouchdownState& state);
+// The angles for the reflex paws, or, where a touchdown height held while
+// the paw moves on has left the legs' reach, for the gait's own targets.
+Angles solve_reflex_paws(Ik& ik, const Gait& gait, const std::array<PawPoint, kLegs>& paws, double t,
+                         double max_sole_error, IkStatistics& statistics);
 
 class ReflexTeacher : public GaitController {
  public:

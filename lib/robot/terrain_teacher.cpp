@@ -64,13 +64,7 @@ Angles TerrainTeacher::targets(const Observation& obs) {
     const PawPoint nominal = scaled_stride(gait_.paw_target(leg, t), teacher_.gait.x0, 1 + side * turn);
     paws[leg] = reflex_paw(options_.posture, obs, leg, gait_.phase(leg, t), nominal, legs_[leg]);
   }
-  try {
-    return solve_legs(ik_, paws, t, teacher_.max_sole_error, statistics_);
-  } catch (const std::domain_error&) {
-    // As the reflex teacher: a held touchdown height can leave the legs' reach.
-    for (int leg = 0; leg < kLegs; ++leg) paws[leg] = gait_.paw_target(leg, t);
-    return solve_legs(ik_, paws, t, teacher_.max_sole_error, statistics_);
-  }
+  return solve_reflex_paws(ik_, gait_, paws, t, teacher_.max_sole_error, statistics_);
 }
 
 }  // namespace robot

@@ -31,29 +31,6 @@ class BeyondPipeline : public ::testing::Test {
 int BeyondPipeline::exit_code = -1;
 std::string BeyondPipeline::output;
 
-std::vector<std::vector<std::string>> rows(const std::string& tsv) {
-  std::vector<std::vector<std::string>> all;
-  std::istringstream in(tsv);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::istringstream l(line);
-    std::string cell;
-    while (std::getline(l, cell, '\t')) cells.push_back(cell);
-    all.push_back(cells);
-  }
-  return all;
-}
-
-// Column `name` of every data row.
-std::vector<std::string> column(const std::string& tsv, const std::string& name) {
-  const auto all = rows(tsv);
-  std::size_t c = 0;
-  while (c < all.at(0).size() && all[0][c] != name) ++c;
-  std::vector<std::string> values;
-  for (std::size_t r = 1; r < all.size(); ++r) values.push_back(all[r].at(c));
-  return values;
-}
 
 std::size_t pattern_count(const std::string& path) {
   return snns::read_pattern_file(read_file(path), path).patterns.size();
@@ -61,7 +38,7 @@ std::size_t pattern_count(const std::string& path) {
 
 TEST_F(BeyondPipeline, RunsAndWritesOneRowPerMethodAndDisturbance) {
   ASSERT_EQ(exit_code, 0) << output;
-  const auto table = rows(read_file(out_dir + "/beyond.tsv"));
+  const auto table = test_support::tsv_rows(read_file(out_dir + "/beyond.tsv"));
   ASSERT_EQ(table.at(0), (std::vector<std::string>{"method", "disturbance", "trials", "survived", "walked",
                                                     "mean_distance_m"}));
   const std::vector<std::string> methods{"teacher", "reflex", "paper", "dart", "reflex-dart", "reflex-dagger"};
@@ -113,9 +90,10 @@ TEST_F(BeyondPipeline, DartAndDaggerDataGrowByTheirLabelledWalks) {
 TEST_F(BeyondPipeline, SelectionWalksUseOtherSeedsThanTheTable) {
   ASSERT_EQ(exit_code, 0) << output;
   std::set<std::string> selection, table;
-  for (const std::string& s : column(read_file(out_dir + "/runs/reflex-dart-1/selection_walks.tsv"), "seed"))
+  for (const std::string& s :
+       test_support::tsv_column(read_file(out_dir + "/runs/reflex-dart-1/selection_walks.tsv"), "seed"))
     selection.insert(s);
-  for (const std::string& s : column(read_file(out_dir + "/robustness.tsv"), "seed")) table.insert(s);
+  for (const std::string& s : test_support::tsv_column(read_file(out_dir + "/robustness.tsv"), "seed")) table.insert(s);
   ASSERT_FALSE(selection.empty());
   ASSERT_FALSE(table.empty());
   for (const std::string& s : selection) EXPECT_EQ(table.count(s), 0u) << "seed " << s << " used twice";

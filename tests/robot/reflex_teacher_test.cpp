@@ -8,21 +8,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "robot/teacher_probe.h"
+
 namespace {
 
 using namespace robot;
 
-PawPoint paw_of(const RobotModel& m, const Angles& a, int leg) {
-  return sole_position(m, {a[joint_index(leg, Hip)], a[joint_index(leg, Knee)], a[joint_index(leg, Ankle)]});
-}
-
-Observation at(double t, const Imu& imu = {}, const Bumpers& bumpers = {}) {
-  Observation o;
-  o.time = t;
-  o.imu = imu;
-  o.bumpers = bumpers;
-  return o;
-}
+using teacher_probe::at;
+using teacher_probe::paw_of;
 
 TEST(ReflexTeacher, WithoutGainsItIsTheEllipse) {
   const RobotModel m;

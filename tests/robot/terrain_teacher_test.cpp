@@ -7,21 +7,14 @@
 
 #include <stdexcept>
 
+#include "robot/teacher_probe.h"
+
 namespace {
 
 using namespace robot;
 
-PawPoint sole_of(const RobotModel& m, const Angles& a, int leg) {
-  return sole_position(m, {a[joint_index(leg, Hip)], a[joint_index(leg, Knee)], a[joint_index(leg, Ankle)]});
-}
-
-Observation observe(double t, const Imu& imu = {}, const Bumpers& bumpers = {}) {
-  Observation o;
-  o.time = t;
-  o.imu = imu;
-  o.bumpers = bumpers;
-  return o;
-}
+using teacher_probe::at;
+using teacher_probe::paw_of;
 
 TEST(TerrainTeacher, WithTheReflexTeachersEllipseAndGainsItIsTheReflexTeacher) {
   const RobotModel m;
@@ -36,8 +29,8 @@ TEST(TerrainTeacher, WithTheReflexTeachersEllipseAndGainsItIsTheReflexTeacher) {
     // Tilts, rates and bumpers that change, so that touchdowns are held too.
     const Imu imu{0.03 * std::sin(k * 0.3), 0.02 * std::cos(k * 0.2), 0.1, -0.05, 0.4};
     const Bumpers bumpers{k % 3 == 0, k % 4 == 0, k % 5 == 0, k % 2 == 0};
-    const Angles a = terrain.targets(observe(k * 0.05, imu, bumpers));
-    const Angles b = reflex.targets(observe(k * 0.05, imu, bumpers));
+    const Angles a = terrain.targets(at(k * 0.05, imu, bumpers));
+    const Angles b = reflex.targets(at(k * 0.05, imu, bumpers));
     for (int i = 0; i < kJoints; ++i) EXPECT_EQ(a[i], b[i]) << k << " " << i;
   }
 }
@@ -54,15 +47,15 @@ TEST(TerrainTeacher, WalksItsOwnCrouchedEllipse) {
     return g;
   }());
   for (double t : {0.0, 1.0, 2.5, 3.0}) {
-    const Angles a = terrain.targets(observe(t));
+    const Angles a = terrain.targets(at(t));
     for (int leg = 0; leg < kLegs; ++leg) {
-      EXPECT_NEAR(sole_of(m, a, leg).x, crouched.paw_target(leg, t).x, 1e-6) << t << " " << leg;
-      EXPECT_NEAR(sole_of(m, a, leg).y, crouched.paw_target(leg, t).y, 1e-6) << t << " " << leg;
+      EXPECT_NEAR(paw_of(m, a, leg).x, crouched.paw_target(leg, t).x, 1e-6) << t << " " << leg;
+      EXPECT_NEAR(paw_of(m, a, leg).y, crouched.paw_target(leg, t).y, 1e-6) << t << " " << leg;
     }
   }
   EXPECT_NEAR(o.y0, -0.27, 1e-12);  // 3 cm lower than the paper's
   const Angles start = terrain.start_pose();
-  EXPECT_NEAR(sole_of(m, start, FL).y, o.y0, 1e-3);
+  EXPECT_NEAR(paw_of(m, start, FL).y, o.y0, 1e-3);
 }
 
 TEST(TerrainTeacher, TheHeadingReflexLengthensTheStridesOnTheSideTurnedTo) {
@@ -78,18 +71,18 @@ TEST(TerrainTeacher, TheHeadingReflexLengthensTheStridesOnTheSideTurnedTo) {
   const double t = 0.5;  // FL, RR in stance (phase 0.125), FR, RL in swing
   Imu left{};
   left.yaw = 0.1;  // turned left by 0.1 rad: scale 1 + side * 0.2
-  const Angles a = terrain.targets(observe(t, left));
-  const Angles b = plain.targets(observe(t));
+  const Angles a = terrain.targets(at(t, left));
+  const Angles b = plain.targets(at(t));
   const double x0 = TeacherOptions{}.gait.x0;
   for (int leg : {FL, RR}) {
     const double side = is_left(leg) ? 1 : -1;
-    EXPECT_NEAR(sole_of(m, a, leg).x - x0, (1 + side * 0.2) * (sole_of(m, b, leg).x - x0), 1e-6) << leg;
-    EXPECT_NEAR(sole_of(m, a, leg).y, sole_of(m, b, leg).y, 1e-6) << leg;
+    EXPECT_NEAR(paw_of(m, a, leg).x - x0, (1 + side * 0.2) * (paw_of(m, b, leg).x - x0), 1e-6) << leg;
+    EXPECT_NEAR(paw_of(m, a, leg).y, paw_of(m, b, leg).y, 1e-6) << leg;
   }
   Imu far{};
   far.yaw = 1.0;  // clamped at max_heading_scale
-  const Angles c = terrain.targets(observe(t, far));
-  EXPECT_NEAR(sole_of(m, c, FL).x - x0, 1.3 * (sole_of(m, b, FL).x - x0), 1e-6);
+  const Angles c = terrain.targets(at(t, far));
+  EXPECT_NEAR(paw_of(m, c, FL).x - x0, 1.3 * (paw_of(m, b, FL).x - x0), 1e-6);
 }
 
 TEST(TerrainTeacher, RefusesOptionsItCannotWalk) {

@@ -91,4 +91,27 @@ std::map<std::string, std::string> read_case(const std::string& dir) {
   return settings;
 }
 
+std::vector<std::vector<std::string>> tsv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> all;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::istringstream l(line);
+    std::string cell;
+    while (std::getline(l, cell, '\t')) cells.push_back(cell);
+    all.push_back(cells);
+  }
+  return all;
+}
+
+std::vector<std::string> tsv_column(const std::string& text, const std::string& name) {
+  const auto all = tsv_rows(text);
+  std::size_t c = 0;
+  while (c < all.at(0).size() && all[0][c] != name) ++c;
+  std::vector<std::string> values;
+  for (std::size_t r = 1; r < all.size(); ++r) values.push_back(all[r].at(c));
+  return values;
+}
+
 }  // namespace test_support

@@ -34,6 +34,11 @@ RunResult run_reduced_sample(const std::string& script, const std::string& out_d
 // A golden case's settings: DIR/case.txt's key=value lines.
 std::map<std::string, std::string> read_case(const std::string& dir);
 
+// A TSV text's lines split at tabs, header first.
+std::vector<std::vector<std::string>> tsv_rows(const std::string& text);
+// Column `name` (by the header) of every data row.
+std::vector<std::string> tsv_column(const std::string& text, const std::string& name);
+
 // Drops every line that starts with "generated at " (SNNS's timestamps).
 std::string without_timestamps(const std::string& text);
 

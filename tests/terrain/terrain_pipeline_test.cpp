@@ -42,28 +42,8 @@ std::string TerrainPipeline::output;
 
 using Rows = std::vector<std::vector<std::string>>;
 
-Rows tsv_rows(const std::string& text) {
-  Rows all;
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::istringstream l(line);
-    std::string cell;
-    while (std::getline(l, cell, '\t')) cells.push_back(cell);
-    all.push_back(cells);
-  }
-  return all;
-}
-
-std::vector<std::string> tsv_column(const std::string& text, const std::string& name) {
-  const Rows all = tsv_rows(text);
-  std::size_t c = 0;
-  while (c < all.at(0).size() && all[0][c] != name) ++c;
-  std::vector<std::string> values;
-  for (std::size_t r = 1; r < all.size(); ++r) values.push_back(all[r].at(c));
-  return values;
-}
+using test_support::tsv_column;
+using test_support::tsv_rows;
 
 bool has_flight(const std::string& disturbance) {
   return disturbance.rfind("stairs ", 0) == 0 || disturbance.rfind("ramp ", 0) == 0;
