@@ -170,12 +170,29 @@ class Report {
     return list;
   }
 
+  // "(lo–hi %)": the 95 % Wilson interval of k in n, in whole percent.
+  static std::string interval_text(int k, int n) {
+    const Interval ci = wilson_interval(k, n);
+    return "(" + std::to_string(std::lround(100 * ci.lo)) + "\u2013" + std::to_string(std::lround(100 * ci.hi)) +
+           " %)";
+  }
+
+  // One row per disturbance of `rows`, a cell per method.
+  template <typename Cell>
+  std::string method_rows(const std::vector<std::string>& rows, Cell cell) const {
+    std::string out = table_head("disturbance", labels(methods_));
+    for (const std::string& d : rows) {
+      out += "| " + cell_text(d) + " |";
+      for (const std::string& m : methods_) out += " " + cell(walks_.find(m, d)) + " |";
+      out += "\n";
+    }
+    return out;
+  }
+
   static std::string survival_cell(const Counts* c) {
     if (!c) return kDash;
-    const Interval ci = wilson_interval(c->survived, c->trials);
-    return fraction(*c) + " (" + std::to_string(std::lround(100 * ci.lo)) + "\u2013" +
-           std::to_string(std::lround(100 * ci.hi)) + " %), " + std::to_string(c->walked) + " walk, " +
-           format("%.1f", mean_distance(*c)) + " m";
+    return fraction(*c) + " " + interval_text(c->survived, c->trials) + ", " + std::to_string(c->walked) +
+           " walk, " + format("%.1f", mean_distance(*c)) + " m";
   }
 
   std::string survival_section() const {
@@ -184,13 +201,7 @@ class Report {
         "Each cell: the walks that survived (no fall) of all, the 95 % Wilson score interval of the survival "
         "rate in whole percent, the walks that walked (no fall and at least 90 % of the undisturbed teacher's "
         "distance) and the mean distance.\n\n";
-    out += table_head("disturbance", labels(methods_));
-    for (const std::string& d : walks_.disturbances) {
-      out += "| " + cell_text(d) + " |";
-      for (const std::string& m : methods_) out += " " + survival_cell(walks_.find(m, d)) + " |";
-      out += "\n";
-    }
-    return out;
+    return out + method_rows(walks_.disturbances, survival_cell);
   }
 
   std::string fisher_section(const std::string& against, Measure measure) const {
@@ -223,9 +234,7 @@ class Report {
 
   static std::string crossing_cell(const Counts* c) {
     if (!c || !c->has_flight) return kDash;
-    const Interval ci = wilson_interval(c->crossed, c->trials);
-    return fraction(*c, Measure::Crossed) + " (" + std::to_string(std::lround(100 * ci.lo)) + "\u2013" +
-           std::to_string(std::lround(100 * ci.hi)) + " %)";
+    return fraction(*c, Measure::Crossed) + " " + interval_text(c->crossed, c->trials);
   }
 
   std::string crossing_section() const {
@@ -234,13 +243,7 @@ class Report {
         "Each cell: the walks that crossed the stairs or ramp (no fall, and the body centre past the flight's end "
         "by the rear paws' trail, so the whole robot is back on the floor) of all, and the 95 % Wilson score "
         "interval of the crossing rate in whole percent.\n\n";
-    out += table_head("disturbance", labels(methods_));
-    for (const std::string& d : flights()) {
-      out += "| " + cell_text(d) + " |";
-      for (const std::string& m : methods_) out += " " + crossing_cell(walks_.find(m, d)) + " |";
-      out += "\n";
-    }
-    return out;
+    return out + method_rows(flights(), crossing_cell);
   }
 
   // The methods the requirements judge and test against.
@@ -268,9 +271,7 @@ class Report {
       return check;
     }
     check.met = count(*c, r.measure) >= r.at_least;
-    const Interval ci = wilson_interval(count(*c, r.measure), c->trials);
-    check.text += fraction(*c, r.measure) + " (" + std::to_string(std::lround(100 * ci.lo)) + "\u2013" +
-                  std::to_string(std::lround(100 * ci.hi)) + " %)";
+    check.text += fraction(*c, r.measure) + " " + interval_text(count(*c, r.measure), c->trials);
     return check;
   }
 
